@@ -1,0 +1,74 @@
+# Jupyter Book 1.x configuration (jupyter-book>=1.0.4.post1,<2; see requirements.txt).
+# Build:  python3 -m lib.tasks book      (runs: jupyter-book build . -W -n --keep-going)
+
+title: "Planar Multibody Dynamics, One Homework Three Ways"
+author: The course book authors
+copyright: "2026"
+logo: ""
+
+only_build_toc_files: true
+exclude_patterns:
+  - .venv
+  - _build
+  - lib
+  - tests
+  - bench
+  - .ci
+  - README.md
+  - .pytest_cache
+  - .ruff_cache
+  - "*.egg-info"
+  - "**.ipynb_checkpoints"
+
+execute:
+  # Every notebook runs in every build; cached results are reused only when the notebook's
+  # code is unchanged (jupyter-cache). Any cell error fails the build.
+  execute_notebooks: cache
+  raise_on_error: true
+  timeout: 600
+  exclude_patterns: []
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+    - substitution
+
+html:
+  use_repository_button: true
+  use_issues_button: false
+  use_edit_page_button: false
+  home_page_in_navbar: true
+  extra_footer: "Every equation in this book is computed by the code in <code>lib/</code> and checked by its tests."
+
+repository:
+  # A setting with a placeholder: set it to the book's public repository.
+  url: https://github.com/OWNER/planar-multibody-book
+  branch: main
+  path_to_book: ""
+
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: ""
+  colab_url: ""
+  thebe: false
+
+sphinx:
+  config:
+    # sympy's typeset output (text/latex) is preferred to its PNG rendering
+    nb_mime_priority_overrides:
+      - ["html", "text/latex", 45]
+      - ["dirhtml", "text/latex", 45]
+      - ["singlehtml", "text/latex", 45]
+    # Markdown that a cell displays (tables of symbols, the statement) is parsed as MyST,
+    # so its $math$ is typeset
+    nb_render_markdown_format: myst
+    # equations are numbered per page and referable with {eq}`label`
+    math_numfig: true
+    numfig: true
+    math_eqref_format: "({number})"
+    nitpicky: true
+    html_show_copyright: true
+    suppress_warnings: []

@@ -1,0 +1,9 @@
+# Table of contents. Every notebook and page under book/ must be listed here (a test checks).
+format: jb-book
+root: book/intro
+parts:
+  - caption: The homework
+    chapters:
+      - file: book/statement
+      - file: book/notation
+      - file: book/glossary

@@ -1,0 +1,41 @@
+"""Typeset sympy results in the notebooks: one look for every chapter.
+
+Time derivatives print with dots (ẋ₁, θ̈) and functions of time without their ``(t)``, as in
+sympy.physics.mechanics' ``vlatex``; each output is a ``text/latex`` display that MathJax
+typesets in the live notebook and in the HTML book alike.
+
+>>> from lib.symbols import ex1, t
+>>> latex(ex1.theta.diff(t, 2) + ex1.x1)
+'x_{1} + \\\\ddot{\\\\theta}'
+"""
+
+from __future__ import annotations
+
+from IPython.display import Markdown, Math
+from sympy.physics.vector.printing import vlatex
+
+__all__ = ["equation", "latex", "table"]
+
+
+def latex(expr) -> str:
+    """LaTeX of a sympy object with dot notation for time derivatives."""
+    return vlatex(expr)
+
+
+def equation(lhs, rhs, *more) -> Math:
+    """Display ``lhs = rhs (= more ...)``; lhs may be a LaTeX string or a sympy object.
+
+    >>> import sympy as sp
+    >>> equation("J", sp.Matrix([[0, -1], [1, 0]])).data
+    'J = \\\\left[\\\\begin{matrix}0 & -1\\\\\\\\1 & 0\\\\end{matrix}\\\\right]'
+    """
+    parts = [lhs if isinstance(lhs, str) else latex(lhs), *(latex(x) for x in (rhs, *more))]
+    return Math(" = ".join(parts))
+
+
+def table(entries) -> Markdown:
+    """A Markdown table of :class:`lib.symbols.Entry` rows: symbol, code name, meaning, unit."""
+    lines = ["| symbol | in code | meaning | unit |", "| --- | --- | --- | --- |"]
+    for e in entries:
+        lines.append(f"| ${latex(e.symbol)}$ | `{e.name}` | {e.meaning} | {e.unit} |")
+    return Markdown("\n".join(lines))

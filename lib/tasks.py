@@ -1,0 +1,137 @@
+"""The project's commands: set up, build the book, test, run JupyterLab, benchmark.
+
+Run with any Python 3.10+ from the repository root; it needs only the standard library, because
+its first job is to create the environment everything else runs in::
+
+    python3 -m lib.tasks book     # set up .venv/ and build the book into _build/html/
+    python3 -m lib.tasks test     # set up .venv/, lint, run tests/ and every notebook
+    python3 -m lib.tasks lab      # set up .venv/ and open the notebooks in JupyterLab
+    python3 -m lib.tasks bench    # set up .venv/ and print the benchmark table (bench/)
+    python3 -m lib.tasks strip    # remove outputs from the notebooks under book/
+    python3 -m lib.tasks setup    # only create/refresh .venv/
+
+Set-up creates ``.venv/`` with the running Python and installs ``requirements.txt`` into it;
+it reinstalls only when requirements.txt or pyproject.toml changed since the last install.
+Extra arguments after ``test``, ``lab`` and ``bench`` go to pytest, JupyterLab and the
+benchmark script.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+VENV = ROOT / ".venv"
+STAMP = VENV / ".installed-requirements"
+BUILD_COMMAND = ["build", ".", "-W", "-n", "--keep-going"]  # warnings are errors
+
+
+def _bin(name: str) -> Path:
+    folder = "Scripts" if os.name == "nt" else "bin"
+    suffix = ".exe" if os.name == "nt" else ""
+    return VENV / folder / f"{name}{suffix}"
+
+
+def _run(command, **kwargs) -> int:
+    print("+", " ".join(str(c) for c in command), flush=True)
+    return subprocess.call([str(c) for c in command], cwd=ROOT, **kwargs)
+
+
+def _requirements_digest() -> str:
+    digest = hashlib.sha256()
+    for name in ("requirements.txt", "pyproject.toml"):
+        digest.update((ROOT / name).read_bytes())
+    digest.update(sys.version.encode())
+    return digest.hexdigest()
+
+
+def setup() -> None:
+    """Create .venv/ and install requirements.txt into it, unless already up to date."""
+    if sys.version_info < (3, 10):  # noqa: UP036 - this runs under any python3
+        sys.exit(f"Python 3.10 or newer is needed; this is {sys.version.split()[0]}.")
+    if not _bin("python").exists():
+        print(f"Creating the virtual environment {VENV.relative_to(ROOT)}/ ...", flush=True)
+        if _run([sys.executable, "-m", "venv", VENV]) != 0:
+            sys.exit("Could not create the virtual environment (is the 'venv' module installed?"
+                     " On Debian/Ubuntu: apt-get install python3-venv).")
+    digest = _requirements_digest()
+    if STAMP.exists() and STAMP.read_text() == digest:
+        return
+    print("Installing requirements.txt into .venv/ (first run: a few minutes) ...", flush=True)
+    pip = [_bin("python"), "-m", "pip", "--disable-pip-version-check"]
+    if _run([*pip, "install", "--quiet", "--requirement", "requirements.txt"]) != 0:
+        sys.exit("pip could not install requirements.txt; see the messages above.")
+    STAMP.write_text(digest)
+
+
+def book(_args) -> int:
+    """Build the HTML book; any notebook error or Sphinx warning fails the build."""
+    setup()
+    status = _run([_bin("jupyter-book"), *BUILD_COMMAND])
+    if status == 0:
+        print(f"\nThe book is at {ROOT / '_build' / 'html' / 'index.html'}")
+    return status
+
+
+def test(args) -> int:
+    """Lint, then run tests/ and every notebook under book/ (nbval), two workers."""
+    setup()
+    status = _run([_bin("ruff"), "check", "."])
+    if status != 0:
+        print("ruff found problems (fix them, or `.venv/bin/ruff check --fix .`).")
+        return status
+    # --dist loadfile keeps each notebook's cells on one worker, in order, in one kernel.
+    return _run([_bin("python"), "-m", "pytest", "-n", "2", "--dist", "loadfile", *args])
+
+
+def lab(args) -> int:
+    """Open the book's notebooks in JupyterLab (the ipywidgets extension is included)."""
+    setup()
+    return _run([_bin("jupyter"), "lab", "--notebook-dir", ROOT / "book", *args])
+
+
+def bench(args) -> int:
+    setup()
+    return _run([_bin("python"), ROOT / "bench" / "run.py", *args])
+
+
+def strip(_args) -> int:
+    """Clear outputs and execution counts of every notebook under book/ (commit them clean)."""
+    setup()
+    code = (
+        "import nbformat, pathlib, sys\n"
+        "for path in sorted(pathlib.Path('book').rglob('*.ipynb')):\n"
+        "    if '.ipynb_checkpoints' in path.parts: continue\n"
+        "    nb = nbformat.read(path, as_version=4)\n"
+        "    for cell in nb.cells:\n"
+        "        if cell.cell_type == 'code':\n"
+        "            cell.outputs, cell.execution_count = [], None\n"
+        "    nbformat.write(nb, path)\n"
+        "    print('stripped', path)\n"
+    )
+    return _run([_bin("python"), "-c", code])
+
+
+COMMANDS = {
+    "setup": lambda _args: setup() or 0,
+    "book": book,
+    "test": test,
+    "lab": lab,
+    "bench": bench,
+    "strip": strip,
+}
+
+
+def main(argv: list[str]) -> int:
+    if not argv or argv[0] not in COMMANDS:
+        print(__doc__)
+        return 2
+    return COMMANDS[argv[0]](argv[1:])
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
