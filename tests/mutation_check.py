@@ -8,11 +8,12 @@ whether they failed as they should. The working tree is never modified.
     .venv/bin/python tests/mutation_check.py            # all mutants
     .venv/bin/python tests/mutation_check.py planar     # only those of lib/planar.py
 
-Exit status 1 when any mutant survives. Chapters add their mutants to MUTANTS.
+Exit status 1 when any mutant survives. Each chapter adds its own file under tests/mutants/.
 """
 
 from __future__ import annotations
 
+import importlib.util
 import shutil
 import subprocess
 import sys
@@ -21,49 +22,22 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
-# module -> (test files, [(description, old text, new text), ...]); old text must occur once.
-MUTANTS: dict[str, tuple[list[str], list[tuple[str, str, str]]]] = {
-    "lib/planar.py": (
-        ["tests/test_planar.py"],
-        [
-            ("J p rotates by -90°", "return _vector([-py, px], _symbolic(p))",
-             "return _vector([py, -px], _symbolic(p))"),
-            ("cross product sign", "value = qx * fy - qy * fx", "value = qy * fx - qx * fy"),
-            ("twist hat transposed rotation",
-             "[[zero, -w, vx], [w, zero, vy], [zero, zero, zero]]",
-             "[[zero, w, vx], [-w, zero, vy], [zero, zero, zero]]"),
-            ("point velocity uses +ω J p with wrong sign", "[vx - w * py, vy + w * px]",
-             "[vx + w * py, vy - w * px]"),
-            ("twist from point velocity: v = ṗ + ω J p",
-             "[pdx + omega * py, pdy - omega * px, omega]",
-             "[pdx - omega * py, pdy + omega * px, omega]"),
-            ("ad with +J v (the seed's Ṁ V = −ad_V M V form has it too)",
-             "[[zero, -w, vy], [w, zero, -vx], [zero, zero, zero]]",
-             "[[zero, -w, -vy], [w, zero, vx], [zero, zero, zero]]"),
-            ("spatial inertia without parallel-axis term",
-             "[-m * cy, m * cx, I_c + m * (cx**2 + cy**2)]", "[-m * cy, m * cx, I_c]"),
-            ("spatial inertia coupling with J transposed",
-             "[zero, m, m * cx],\n            [-m * cy, m * cx,",
-             "[zero, m, -m * cx],\n            [-m * cy, -m * cx,"),
-            ("Ṁ corner without the factor 2 (the four-bar rocker mistake)",
-             "2 * m * (cx * cdx + cy * cdy)", "m * (cx * cdx + cy * cdy)"),
-            ("Ṁ corner dropped (right only for a link pinned at the origin)",
-             "[-m * cdy, m * cdx, 2 * m * (cx * cdx + cy * cdy)]", "[-m * cdy, m * cdx, 0 * m]"),
-            ("momentum rate with −ad_V instead of −ad_Vᵀ",
-             "ad_T = ad(V).T if symbolic else np.swapaxes(ad(V), 0, 1)", "ad_T = ad(V)"),
-            ("momentum rate with +adᵀ", "_matvec(M, V_dot, symbolic) - _matvec(ad_T",
-             "_matvec(M, V_dot, symbolic) + _matvec(ad_T"),
-            ("wrench moment with the wrong sign", "[fx, fy, px * fy - py * fx]",
-             "[fx, fy, py * fx - px * fy]"),
-            ("gravity along +y", "return wrench((0 * m, -m * g), c)",
-             "return wrench((0 * m, m * g), c)"),
-            ("kinetic energy without ½", "value = _dot(V, _matvec(M, V, symbolic), symbolic) / 2",
-             "value = _dot(V, _matvec(M, V, symbolic), symbolic)"),
-            ("negative masses accepted", 'raise ValueError(f"{name} must be finite and >= 0',
-             'return None  # ValueError(f"{name} must be finite and >= 0'),
-        ],
-    ),
-}
+def load_mutants() -> dict[str, tuple[list[str], list[tuple[str, str, str]]]]:
+    """module -> (test files, [(description, old text, new text), ...]).
+
+    Every file tests/mutants/<name>.py defines MODULE (the path of the module it mutates),
+    TESTS (the test files that guard it) and MUTANTS; old text must occur exactly once.
+    """
+    found = {}
+    for path in sorted((Path(__file__).parent / "mutants").glob("*.py")):
+        spec = importlib.util.spec_from_file_location(f"mutants_{path.stem}", path)
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        found[module.MODULE] = (module.TESTS, module.MUTANTS)
+    return found
+
+
+MUTANTS = load_mutants()
 
 
 def run(selected: list[str]) -> int:
