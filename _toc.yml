@@ -7,3 +7,6 @@ parts:
       - file: book/statement
       - file: book/notation
       - file: book/glossary
+  - caption: "Exercise 1: two masses on a rigid rod"
+    chapters:
+      - file: book/approach1

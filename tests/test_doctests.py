@@ -1,11 +1,17 @@
-"""The examples in lib's docstrings are true (they double as documentation)."""
+"""The examples in lib's docstrings are true (they double as documentation). Every module of
+lib/ is collected, so a new module's examples are tested without anyone adding it here."""
 
 import doctest
 import importlib
+import pkgutil
 
 import pytest
 
-MODULES = ["lib.symbols", "lib.planar", "lib.show", "lib.homework", "lib.figures"]
+import lib
+
+MODULES = sorted(m.name for m in pkgutil.iter_modules(lib.__path__, "lib."))
+# modules whose behaviour is all in figures, commands or tables, without docstring examples
+WITHOUT_EXAMPLES = {"lib.figures", "lib.tasks", "lib.exercise1", "lib.exercise1_mistakes"}
 
 
 @pytest.mark.parametrize("name", MODULES)
@@ -13,5 +19,5 @@ def test_docstring_examples(name):
     module = importlib.import_module(name)
     result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.failed == 0
-    if name != "lib.figures":
+    if name not in WITHOUT_EXAMPLES:
         assert result.attempted > 0, f"{name} has no docstring examples"
