@@ -10,3 +10,5 @@ parts:
   - caption: "Exercise 1: two masses on a rigid rod"
     chapters:
       - file: book/approach1
+      - file: book/approach2
+      - file: book/newton_euler

@@ -176,11 +176,15 @@ def _values(mapping, keys, what) -> dict[str, np.ndarray]:
         )
     out = {}
     for key in keys:
+        value = mapping[key]
         try:
-            out[key] = np.asarray(mapping[key], dtype=float)
+            if what == "forces" and isinstance(value, (tuple, list)) and len(value) == 2:
+                # an (x, y) pair whose components may be a scalar and an array
+                value = np.array(np.broadcast_arrays(*(np.asarray(c, float) for c in value)))
+            out[key] = np.asarray(value, dtype=float)
         except (TypeError, ValueError):
             raise ValueError(f"{what}[{key!r}] must be a number or an array of numbers, "
-                             f"got {mapping[key]!r}") from None
+                             f"got {value!r}") from None
     return out
 
 

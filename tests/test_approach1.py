@@ -138,3 +138,12 @@ def test_missing_or_misspelt_keys_list_the_expected_ones():
     expected = r"params must be a dict with keys \['m1', 'm2', 'h', 'g'\]"
     with pytest.raises(ValueError, match=expected):
         approach1.accelerations(None, state, forces)
+
+
+def test_force_pairs_may_mix_a_scalar_and_an_array():
+    params, state, _ = (dict(d) for d in GOOD)
+    forces = {"f1": (0.0, np.linspace(-1, 1, 5)), "f2": (np.ones(5), 2.0)}
+    batch = approach1.accelerations(params, state, forces)
+    assert batch["theta_ddot"].shape == (5,)
+    single = approach1.accelerations(params, state, {"f1": (0.0, 1.0), "f2": (1.0, 2.0)})
+    assert batch["theta_ddot"][-1] == pytest.approx(single["theta_ddot"], rel=1e-14)
