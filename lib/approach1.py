@@ -152,7 +152,7 @@ def forcing() -> sp.ImmutableMatrix:
 
 @cache
 def _compiled():
-    accelerations_ = mass_matrix().LUsolve(forcing()).applyfunc(sp.simplify)
+    accelerations_ = mass_matrix().LUsolve(forcing()).applyfunc(sp.cancel)
     return exercise1.lambdify_plain(to_plain(accelerations_, COORDINATES))
 
 

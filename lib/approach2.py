@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from functools import cache
 
+import numpy as np
 import sympy as sp
 
 from lib import exercise1
@@ -331,3 +332,63 @@ def accelerations(params, state, forces) -> dict:
     values = exercise1.evaluate(_compiled(), arguments, (*_NAMES, "rod_x", "rod_y"))
     values["rod_force_on_1"] = (values.pop("rod_x"), values.pop("rod_y"))
     return values
+
+
+# --------------------------------------------------------------------------- as it stands
+#: Baumgarte's stabilization gains: c̈ + 2α ċ + β² c = 0 replaces c̈ = 0.
+ALPHA, BETA = ex1.alpha, ex1.beta
+
+
+@cache
+def stabilized_constraint_acceleration() -> sp.Eq:
+    """Baumgarte's stabilized form of the constraint, c̈ + 2α ċ + β² c = 0, halved and with
+    the accelerations on the left (α = β = 0 is :func:`constraint_acceleration`).
+
+    c̈ = 0 holds the distance fixed only if c and ċ start at exactly zero; numerically they do
+    not, and an integrator's errors in c and ċ then grow unchecked. With α, β > 0 the error
+    obeys a damped oscillator and decays instead.
+    """
+    exact = constraint_acceleration()
+    extra = (2 * ALPHA * constraint_rate() + BETA**2 * constraint()) / 2
+    return sp.Eq(exact.lhs, exact.rhs - extra)
+
+
+@cache
+def _compiled_cartesian():
+    unknowns = [*_q_ddot, ex1.lam]
+    stabilized = stabilized_constraint_acceleration()
+    equations = [eq.lhs - eq.rhs for eq in equations_of_motion()]
+    equations.append(stabilized.lhs - stabilized.rhs)
+    A, b = sp.linear_eq_to_matrix([sp.expand(e) for e in equations], unknowns)
+    solution = A.LUsolve(b)
+    coordinates = (ex1.x1, ex1.y1, ex1.x2, ex1.y2)
+    plain = to_plain(sp.Matrix(solution), coordinates)
+    state = [sp.Symbol(n, real=True) for n in exercise1.CARTESIAN_STATE_KEYS]
+    parameters = (ex1.m1, ex1.m2, ex1.h, ex1.g)
+    forces = (ex1.f1x, ex1.f1y, ex1.f2x, ex1.f2y)
+    return sp.lambdify((*parameters, *state, *forces, ALPHA, BETA), list(plain),
+                       modules="numpy", cse=True)
+
+
+def cartesian_accelerations(params, state, forces, alpha=0.0, beta=0.0) -> dict:
+    """(ẍ1, ÿ1, ẍ2, ÿ2) and λ from Approach 2's equations *as they stand*, at a state in its own
+    Cartesian coordinates — which need not satisfy the constraint exactly.
+
+    ``state`` has the keys :data:`lib.exercise1.CARTESIAN_STATE_KEYS`. This is what
+    integrating Approach 2 in Cartesian coordinates evaluates; ``alpha`` and ``beta`` (≥ 0)
+    switch on Baumgarte stabilization (:func:`stabilized_constraint_acceleration`).
+
+    >>> a = cartesian_accelerations({"m1": 1.0, "m2": 1.0, "h": 1.0, "g": 0.0},
+    ...     {"x1": 0, "y1": 0, "x2": 1, "y2": 0, "x1_dot": 0, "y1_dot": 0, "x2_dot": 0,
+    ...      "y2_dot": 2}, {"f1": (0, 0), "f2": (0, 0)})
+    >>> round(a["lam"], 12), round(a["x2_ddot"], 12)   # the free spin of the doctest above
+    (-1.0, -2.0)
+    """
+    for name, value in (("alpha", alpha), ("beta", beta)):
+        if not (np.isfinite(value) and value >= 0):
+            raise ValueError(f"{name} must be finite and >= 0, got {value}")
+    arguments = exercise1.numeric_inputs(params, state, forces, exercise1.CARTESIAN_STATE_KEYS)
+    names = ("x1_ddot", "y1_ddot", "x2_ddot", "y2_ddot", "lam")
+    return exercise1.evaluate(
+        lambda *a: _compiled_cartesian()(*a, alpha, beta), arguments, names
+    )

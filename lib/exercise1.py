@@ -26,6 +26,7 @@ import sympy as sp
 from lib.symbols import ex1, plain_name, t
 
 __all__ = [
+    "CARTESIAN_STATE_KEYS",
     "FORCE_KEYS",
     "PARAM_KEYS",
     "STATE_KEYS",
@@ -39,6 +40,8 @@ __all__ = [
 
 PARAM_KEYS = ("m1", "m2", "h", "g")
 STATE_KEYS = ("x1", "y1", "theta", "x1_dot", "y1_dot", "theta_dot")
+#: A state in Approach 2's Cartesian coordinates (used to integrate it as it stands).
+CARTESIAN_STATE_KEYS = ("x1", "y1", "x2", "y2", "x1_dot", "y1_dot", "x2_dot", "y2_dot")
 FORCE_KEYS = ("f1", "f2")
 
 
@@ -86,21 +89,25 @@ def lambdify_plain(expressions):
     return sp.lambdify(arguments, list(expressions), modules="numpy", cse=True)
 
 
-def numeric_inputs(params: Mapping, state: Mapping, forces: Mapping) -> tuple[np.ndarray, ...]:
+def numeric_inputs(
+    params: Mapping, state: Mapping, forces: Mapping, state_keys=STATE_KEYS
+) -> tuple[np.ndarray, ...]:
     """Check the three input mappings and return the 14 arguments of a :func:`lambdify_plain`
-    function, broadcast to one shape.
+    function (params, then the state in ``state_keys`` order, then f1x, f1y, f2x, f2y),
+    broadcast to one shape.
 
     Raises ValueError naming the parameter and the allowed range: masses and rod length must be
     finite and > 0, g finite, state and forces finite; a missing or misspelt key lists the
-    expected keys.
+    expected keys. ``state_keys`` is :data:`CARTESIAN_STATE_KEYS` for a state in Approach 2's
+    coordinates.
     """
     p = _values(params, PARAM_KEYS, "params")
-    s = _values(state, STATE_KEYS, "state")
+    s = _values(state, state_keys, "state")
     f = _values(forces, FORCE_KEYS, "forces")
     for name in ("m1", "m2", "h"):
         _require(p[name], f"params[{name!r}]", "finite and > 0", lambda v: np.isfinite(v) & (v > 0))
     _require(p["g"], "params['g']", "finite", np.isfinite)
-    for name in STATE_KEYS:
+    for name in state_keys:
         _require(s[name], f"state[{name!r}]", "finite", np.isfinite)
     components = []
     for name in FORCE_KEYS:
@@ -109,11 +116,11 @@ def numeric_inputs(params: Mapping, state: Mapping, forces: Mapping) -> tuple[np
             raise ValueError(f"forces[{name!r}] must be an (x, y) pair, got {forces[name]!r}")
         _require(pair, f"forces[{name!r}]", "finite", np.isfinite)
         components.extend([pair[0], pair[1]])
-    values = [p[k] for k in PARAM_KEYS] + [s[k] for k in STATE_KEYS] + components
+    values = [p[k] for k in PARAM_KEYS] + [s[k] for k in state_keys] + components
     try:
         return tuple(np.broadcast_arrays(*values))
     except ValueError:
-        shapes = {k: np.shape(v) for k, v in zip((*PARAM_KEYS, *STATE_KEYS), values, strict=False)}
+        shapes = {k: np.shape(v) for k, v in zip((*PARAM_KEYS, *state_keys), values, strict=False)}
         raise ValueError(f"inputs do not broadcast to one shape: {shapes}") from None
 
 

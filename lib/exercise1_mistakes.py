@@ -24,6 +24,7 @@ __all__ = [
     "approach1_y_equation",
     "approach2_lambda",
     "approach2_particle2_equation",
+    "equivalence_particle2_acceleration",
     "newton_euler_momentum_rate",
 ]
 
@@ -101,6 +102,21 @@ def approach2_particle2_equation() -> sp.Eq:
     rod = 2 * ex1.lam * (ex1.q1 - ex1.q2)
     return sp.Eq(ex1.m2 * ex1.q2.diff(t, 2),
                  ex1.f2 + rod - ex1.m2 * ex1.g * sp.Matrix([0, 1]))
+
+
+def equivalence_particle2_acceleration() -> sp.Matrix:
+    """Part (d), the second derivative of the coordinate map with θ̈² for θ̇²:
+
+    ẍ2 = ẍ1 − h cos θ θ̈² − h sin θ θ̈,  ÿ2 = ÿ1 − h sin θ θ̈² + h cos θ θ̈.
+
+    Differentiating x2 = x1 + h cos θ twice gives ẍ2 = ẍ1 − h cos θ θ̇² − h sin θ θ̈: the
+    centripetal term is quadratic in the angular *velocity*. (The worked solution's later lines
+    use θ̇², so the slip is in the stated derivative only.)
+    """
+    return sp.Matrix([
+        _xdd - ex1.h * _c * _wdd**2 - ex1.h * _s * _wdd,
+        _ydd - ex1.h * _s * _wdd**2 + ex1.h * _c * _wdd,
+    ])
 
 
 def newton_euler_momentum_rate(M, V):

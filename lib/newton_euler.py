@@ -288,7 +288,7 @@ def _compiled():
                                   list(TWIST_RATE))
     V_dot = A.LUsolve(b)  # M V̇ = F − Ṁ V
     q1_ddot = _q1_ddot_from(V_dot, _q1, _q1_dot, _theta_dot)
-    q_ddot = sp.Matrix([*q1_ddot, V_dot[2]]).applyfunc(sp.simplify)
+    q_ddot = sp.Matrix([*q1_ddot, V_dot[2]]).applyfunc(sp.cancel)
     return exercise1.lambdify_plain(to_plain(q_ddot, COORDINATES))
 
 

@@ -91,6 +91,10 @@ _moving(ex1, "theta", "theta", "angle of the rod from the +x axis, q1 → q2", "
 _moving(ex1, "x2", "x2", "x coordinate of particle 2 (Approach 2 coordinate)", "m")
 _moving(ex1, "y2", "y2", "y coordinate of particle 2 (Approach 2 coordinate)", "m")
 _moving(ex1, "lam", "lambda", "Lagrange multiplier of the rod constraint (Approach 2)", "N/m")
+_const(ex1, "alpha", "alpha", "Baumgarte damping gain of the constraint (simulation)", "1/s",
+       nonnegative=True)
+_const(ex1, "beta", "beta", "Baumgarte stiffness gain of the constraint (simulation)", "1/s",
+       nonnegative=True)
 object.__setattr__(ex1, "q1", sp.Matrix([ex1.x1, ex1.y1]))
 object.__setattr__(ex1, "q2", sp.Matrix([ex1.x2, ex1.y2]))
 object.__setattr__(ex1, "f1", sp.Matrix([ex1.f1x, ex1.f1y]))

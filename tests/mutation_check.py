@@ -22,35 +22,44 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
-def load_mutants() -> dict[str, tuple[list[str], list[tuple[str, str, str]]]]:
-    """module -> (test files, [(description, old text, new text), ...]).
+MUTANTS_DIR = Path(__file__).parent / "mutants"
 
-    Every file tests/mutants/<name>.py defines MODULE (the path of the module it mutates),
-    TESTS (the test files that guard it) and MUTANTS; old text must occur exactly once.
+
+def load_mutants_file(path: Path):
+    """The module object of one tests/mutants/<name>.py (MODULE, TESTS, MUTANTS).
+
+    MODULE is the path of the module it mutates, TESTS the test files that guard it, MUTANTS a
+    list of (description, old text, new text); the old text must occur exactly once.
     """
-    found = {}
-    for path in sorted((Path(__file__).parent / "mutants").glob("*.py")):
-        spec = importlib.util.spec_from_file_location(f"mutants_{path.stem}", path)
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-        found[module.MODULE] = (module.TESTS, module.MUTANTS)
-    return found
+    spec = importlib.util.spec_from_file_location(f"mutants_{path.stem}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
-MUTANTS = load_mutants()
+def mutant_files(selected=()) -> list[Path]:
+    """The files of planted mistakes, all or those whose name or module contains a selected
+    word."""
+    paths = sorted(MUTANTS_DIR.glob("*.py"))
+    if not selected:
+        return paths
+    return [p for p in paths
+            if any(word in p.stem or word in load_mutants_file(p).MODULE for word in selected)]
 
 
-def run(selected: list[str]) -> int:
+def run(paths: list[Path]) -> int:
+    """Apply each planted mistake of the given files in turn, in a copy of the repository, and
+    run the tests that guard its module. Returns the number of mistakes the tests missed."""
     survivors = 0
     with tempfile.TemporaryDirectory() as tmp:
         copy = Path(tmp) / "repo"
         shutil.copytree(ROOT, copy, ignore=shutil.ignore_patterns(".venv", "_build", ".git"))
-        for module, (tests, mutants) in MUTANTS.items():
-            if selected and not any(name in module for name in selected):
-                continue
+        for mutants_file in paths:
+            spec = load_mutants_file(mutants_file)
+            module, tests = spec.MODULE, spec.TESTS
             path = copy / module
             original = path.read_text()
-            for description, old, new in mutants:
+            for description, old, new in spec.MUTANTS:
                 if original.count(old) != 1:
                     print(f"?? {module}: mutant text not found exactly once: {description}")
                     survivors += 1
@@ -66,7 +75,7 @@ def run(selected: list[str]) -> int:
                 print(f"{'caught  ' if caught else 'SURVIVED'} {module}: {description}")
             path.write_text(original)
     print(f"{survivors} mutant(s) survived")
-    return 1 if survivors else 0
+    return survivors
 
 
 def _env(copy: Path) -> dict:
@@ -79,4 +88,4 @@ def _env(copy: Path) -> dict:
 
 
 if __name__ == "__main__":
-    sys.exit(run(sys.argv[1:]))
+    sys.exit(1 if run(mutant_files(sys.argv[1:])) else 0)

@@ -326,3 +326,31 @@ def test_state_in_cartesian_coordinates_is_refused():
     state["x2"] = 0.5  # Approach 2's coordinates, but the interface takes (x1, y1, θ)
     with pytest.raises(ValueError, match=r"unexpected \['x2'\]"):
         approach2.accelerations(params, state, forces)
+
+
+def test_cartesian_accelerations_match_lagranges_method_off_the_constraint_too():
+    rng = np.random.default_rng(11)
+    n = 100
+    params, _, forces = random_inputs(rng, n)
+    state = {k: rng.normal(0, 1.5, n) for k in ("x1", "y1", "x2", "y2")}
+    state |= {f"{k}_dot": rng.normal(0, 2, n) for k in ("x1", "y1", "x2", "y2")}
+    got = approach2.cartesian_accelerations(params, state, forces)
+    q = [state[k] for k in ("x1", "y1", "x2", "y2")]
+    u = [state[f"{k}_dot"] for k in ("x1", "y1", "x2", "y2")]
+    expected = cartesian_rhs()(*reference_inputs(params, state, forces), *q, *u)
+    for key, value in zip(("x1_ddot", "y1_ddot", "x2_ddot", "y2_ddot", "lam"), expected,
+                          strict=True):
+        assert relative_error(got[key], value) < 1e-10, key
+
+
+def test_baumgarte_terms_vanish_on_the_constraint_and_pull_back_off_it():
+    params = {"m1": 1.0, "m2": 1.0, "h": 1.0, "g": 0.0}
+    none = {"f1": (0.0, 0.0), "f2": (0.0, 0.0)}
+    on = {"x1": 0, "y1": 0, "x2": 1, "y2": 0, "x1_dot": 0, "y1_dot": 0, "x2_dot": 0,
+          "y2_dot": 1}
+    plain = approach2.cartesian_accelerations(params, on, none)
+    held = approach2.cartesian_accelerations(params, on, none, alpha=3.0, beta=4.0)
+    assert held == pytest.approx(plain, abs=1e-14)  # c = ċ = 0: nothing to correct
+    stretched = on | {"x2": 1.1, "y2_dot": 0.0}
+    pulled = approach2.cartesian_accelerations(params, stretched, none, alpha=0.0, beta=4.0)
+    assert pulled["x2_ddot"] < 0 < pulled["x1_ddot"]  # the stabilization shortens the rod

@@ -15,7 +15,7 @@ def test_time_is_the_one_mechanics_differentiates_by():
 @pytest.mark.parametrize(
     ("namespace", "names"),
     [
-        (ex1, "m1 m2 h g f1x f1y f2x f2y x1 y1 theta x2 y2 lam"),
+        (ex1, "m1 m2 h g f1x f1y f2x f2y x1 y1 theta x2 y2 lam alpha beta"),
         (fourbar, "a h b g m1 m2 m3 I1 I2 I3 G theta phi psi tau "
                   "F_Ox F_Oy F_Ax F_Ay F_Bx F_By F_Cx F_Cy"),
     ],

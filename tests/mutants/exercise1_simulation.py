@@ -1,0 +1,26 @@
+"""Planted mistakes for lib/exercise1_simulation.py (see tests/mutation_check.py)."""
+
+MODULE = "lib/exercise1_simulation.py"
+TESTS = ["tests/test_exercise1_simulation.py"]
+MUTANTS = [
+    (
+        "particle 2's initial velocity without the rod's turning",
+        '"x2_dot": state["x1_dot"] - h * np.sin(theta) * w,',
+        '"x2_dot": state["x1_dot"],',
+    ),
+    (
+        "Baumgarte gains ignored",
+        "q_ddot = compiled(*p, *y, *f, alpha, beta)[:4]",
+        "q_ddot = compiled(*p, *y, *f, 0.0, 0.0)[:4]",
+    ),
+    (
+        "rod stretch measured squared",
+        "return np.hypot(ys[:, 0] - ys[:, 2], ys[:, 1] - ys[:, 3]) - params[\"h\"]",
+        "return np.hypot(ys[:, 0] - ys[:, 2], ys[:, 1] - ys[:, 3]) ** 2 - params[\"h\"] ** 2",
+    ),
+    (
+        "energy without the potential",
+        "return exercise1.lambdify_plain([to_plain(T + V, ex1.generalized)])",
+        "return exercise1.lambdify_plain([to_plain(T, ex1.generalized)])",
+    ),
+]
