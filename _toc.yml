@@ -12,3 +12,6 @@ parts:
       - file: book/approach1
       - file: book/approach2
       - file: book/newton_euler
+      - file: book/equivalence_ab
+      - file: book/equivalence_ac
+      - file: book/simulation

@@ -11,10 +11,11 @@ typesets in the live notebook and in the HTML book alike.
 
 from __future__ import annotations
 
+import sympy as sp
 from IPython.display import Markdown, Math
 from sympy.physics.vector.printing import vlatex
 
-__all__ = ["equation", "latex", "table"]
+__all__ = ["equation", "latex", "proof", "table"]
 
 
 def latex(expr) -> str:
@@ -39,3 +40,25 @@ def table(entries) -> Markdown:
     for e in entries:
         lines.append(f"| ${latex(e.symbol)}$ | `{e.name}` | {e.meaning} | {e.unit} |")
     return Markdown("\n".join(lines))
+
+
+def proof(steps, *, largest: int = 120) -> None:
+    """Display the steps of a machine-checked proof (:class:`lib.equivalence.Step`): each
+    claim, the two sides when they are short enough to read (at most ``largest`` operations),
+    and the residual lhs − rhs the computer reduced — 0 when the step holds.
+
+    Raises AssertionError if a step does not hold, so a page can never show a false step as
+    true: the notebook (and the book build) fails instead.
+    """
+    from IPython.display import display
+
+    for number, step in enumerate(steps, 1):
+        display(Markdown(f"**Step {number}.** {step.claim}"))
+        small = all(sp.count_ops(sp.sympify(side)) <= largest for side in (step.lhs, step.rhs))
+        if small:
+            display(equation(step.lhs, step.rhs))
+        residual = step.residual
+        verdict = r"\quad\checkmark" if step.holds else r"\quad\text{(does not hold)}"
+        display(Math(r"\text{left} - \text{right} = " + latex(residual) + verdict))
+        if not step.holds:
+            raise AssertionError(f"step {number} does not hold: {step.claim}")
