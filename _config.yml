@@ -57,6 +57,13 @@ launch_buttons:
 
 sphinx:
   config:
+    # JavaScript served by the book itself (no CDN): `python3 -m lib.tasks book` fetches the
+    # pinned packages into _build/vendor/ with npm, and Sphinx copies them into _static/.
+    html_static_path: ["_build/vendor"]
+    mathjax_path: mathjax/es5/tex-mml-chtml.js
+    nb_ipywidgets_js:
+      requirejs/require.js: {}
+      html-manager/dist/embed-amd.js: {}
     # sympy's typeset output (text/latex) is preferred to its PNG rendering
     nb_mime_priority_overrides:
       - ["html", "text/latex", 45]

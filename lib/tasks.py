@@ -29,6 +29,31 @@ VENV = ROOT / ".venv"
 STAMP = VENV / ".installed-requirements"
 BUILD_COMMAND = ["build", ".", "-W", "-n", "--keep-going"]  # warnings are errors
 
+# JavaScript the HTML book serves from its own static files, so that it renders with no network
+# and no CDN: MathJax for the equations, require.js and the widget manager for the embedded
+# widget state. Pinned versions from the npm registry, fetched by ``npm pack`` at build time
+# into _build/vendor/ (not committed); _config.yml points Sphinx and myst-nb there.
+VENDOR = ROOT / "_build" / "vendor"
+VENDOR_PACKAGES = {
+    # npm package: (folder under _build/vendor/, glob patterns of the files to keep)
+    "mathjax@3.2.2": ("mathjax", ["es5/tex-mml-chtml.js", "es5/output/chtml/fonts/woff-v2/*",
+                                  "es5/input/tex/extensions/*", "es5/ui/*", "es5/a11y/*",
+                                  "es5/sre/*", "LICENSE"]),
+    "requirejs@2.3.7": ("requirejs", ["require.js"]),
+    # embed-amd.js and the icon fonts it loads from its own folder
+    "@jupyter-widgets/html-manager@1.0.15": ("html-manager", [
+        "dist/embed-amd.js", "dist/*.woff2", "dist/*.woff", "dist/*.ttf", "dist/*.eot",
+        "dist/*.svg", "LICENSE"]),
+}
+# What a page loads when npm could not fetch the files: the same files from a public CDN, so
+# the book still builds on a machine without Node.js (but then needs the network to render).
+VENDOR_FALLBACK = {
+    "mathjax/es5/tex-mml-chtml.js": "https://cdn.jsdelivr.net/npm/mathjax@3.2.2/es5/tex-mml-chtml.js",
+    "requirejs/require.js": "https://cdn.jsdelivr.net/npm/requirejs@2.3.7/require.js",
+    "html-manager/dist/embed-amd.js":
+        "https://cdn.jsdelivr.net/npm/@jupyter-widgets/html-manager@1.0.15/dist/embed-amd.js",
+}
+
 
 def _bin(name: str) -> Path:
     folder = "Scripts" if os.name == "nt" else "bin"
@@ -68,9 +93,58 @@ def setup() -> None:
     STAMP.write_text(digest)
 
 
+def vendor() -> Path:
+    """Fetch the pinned JavaScript of VENDOR_PACKAGES into _build/vendor/ (once), with npm.
+
+    Without npm, write small loader files in their place that fetch the same versions from a
+    CDN, and say so: the book then builds, but renders only with network access.
+    """
+    stamp = VENDOR / ".packages"
+    wanted = "\n".join(sorted(VENDOR_PACKAGES))
+    if stamp.exists() and stamp.read_text() == wanted:
+        return VENDOR
+    import fnmatch
+    import shutil
+    import tarfile
+    import tempfile
+
+    shutil.rmtree(VENDOR, ignore_errors=True)
+    VENDOR.mkdir(parents=True)
+    npm = shutil.which("npm")
+    if npm is None:
+        print("npm not found: the book will load MathJax and the widget manager from a CDN "
+              "(install Node.js/npm to serve them from the book itself).", flush=True)
+        for relative, url in VENDOR_FALLBACK.items():
+            target = VENDOR / relative
+            target.parent.mkdir(parents=True, exist_ok=True)
+            target.write_text(
+                "// npm was not available at build time: load the pinned file from its CDN.\n"
+                f"document.write('<script src=\"{url}\"></' + 'script>');\n")
+        return VENDOR
+    with tempfile.TemporaryDirectory() as tmp:
+        for package, (folder, keep) in VENDOR_PACKAGES.items():
+            result = subprocess.run([npm, "pack", package, "--silent", "--pack-destination", tmp],
+                                    capture_output=True, text=True)
+            if result.returncode != 0:
+                sys.exit(f"npm pack {package} failed:\n{result.stderr}")
+            archive = Path(tmp) / result.stdout.strip().splitlines()[-1]
+            with tarfile.open(archive) as tar:
+                for member in tar.getmembers():
+                    name = member.name.removeprefix("package/")
+                    if not member.isfile() or name.endswith(".map"):
+                        continue
+                    if any(fnmatch.fnmatch(name, pattern) for pattern in keep):
+                        target = VENDOR / folder / name
+                        target.parent.mkdir(parents=True, exist_ok=True)
+                        target.write_bytes(tar.extractfile(member).read())
+    stamp.write_text(wanted)
+    return VENDOR
+
+
 def book(_args) -> int:
     """Build the HTML book; any notebook error or Sphinx warning fails the build."""
     setup()
+    vendor()
     status = _run([_bin("jupyter-book"), *BUILD_COMMAND])
     if status == 0:
         print(f"\nThe book is at {ROOT / '_build' / 'html' / 'index.html'}")
@@ -118,6 +192,7 @@ def strip(_args) -> int:
 
 COMMANDS = {
     "setup": lambda _args: setup() or 0,
+    "vendor": lambda _args: print(vendor()) or 0,
     "book": book,
     "test": test,
     "lab": lab,

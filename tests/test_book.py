@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from lib.tasks import BUILD_COMMAND
+from lib.tasks import BUILD_COMMAND, vendor
 
 from conftest import ROOT
 
@@ -22,6 +22,7 @@ pytestmark = pytest.mark.book
 
 @pytest.fixture(scope="module")
 def built(tmp_path_factory, artifacts):
+    vendor()  # the JavaScript the book serves itself, as `python3 -m lib.tasks book` fetches it
     out = tmp_path_factory.mktemp("book")
     jupyter_book = Path(sys.executable).parent / "jupyter-book"
     result = subprocess.run(
@@ -124,3 +125,17 @@ def test_glossary_terms_are_linkable(built):
 def test_build_output_stays_out_of_the_sources(built):
     assert not (ROOT / "book" / "_build").exists()
     shutil.rmtree(built[0].parent.parent, ignore_errors=True)
+
+
+def test_pages_load_no_script_from_the_network(built):
+    html, _ = built
+    for path in sorted(html.rglob("*.html")):
+        sources = re.findall(r'<script[^>]*\ssrc="([^"]+)"', path.read_text())
+        remote = [s for s in sources if re.match(r"(https?:)?//", s)]
+        assert not remote, f"{path.relative_to(html)} loads {remote}"
+    text = page(html, "book/notation")
+    assert '<script defer="defer" src="../_static/mathjax/es5/tex-mml-chtml.js' in text
+    if shutil.which("npm") is None:
+        pytest.skip("npm is not installed, so the build fell back to loading MathJax from a CDN")
+    mathjax = (html / "_static" / "mathjax" / "es5" / "tex-mml-chtml.js").read_text()
+    assert "MathJax" in mathjax and len(mathjax) > 500_000  # the real file, not the CDN stub
