@@ -7,13 +7,11 @@ the same RK4 on a two-line oscillator with the same number of steps (the integra
 
 from __future__ import annotations
 
-import statistics
-import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
-from run import Row, timed
+from run import Row, fresh_process_seconds, timed
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
@@ -29,26 +27,17 @@ STATE = {"x1": 0.0, "y1": 0.0, "theta": 0.3, "x1_dot": 0.5, "y1_dot": 2.0, "thet
 FORCES = {"f1": (0.5, 3.0), "f2": (-1.0, 4.0)}
 
 
-def _fresh(code: str, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True,
-                             capture_output=True, text=True).stdout
-        times.append(float(out.split()[-1]))
-    return statistics.median(times)
-
-
 def measure(repeat: int) -> list[Row]:
     rows = []
     imports = "from lib import approach1, approach2, newton_euler, equivalence as e"
-    baseline = _fresh(f"import time; s = time.perf_counter(); {imports}; "
+    baseline = fresh_process_seconds(f"import time; s = time.perf_counter(); {imports}; "
                       "print(time.perf_counter() - s)", repeat)
     for name, proofs in CHAPTERS.items():
         functions = ", ".join(f"e.{p}" for p in proofs)
         code = (f"import time; s = time.perf_counter(); {imports}; "
                 f"[step.residual for proof in ({functions},) for step in proof()]; "
                 "print(time.perf_counter() - s)")
-        rows.append(Row(f"{name}: every step, cold", _fresh(code, repeat), repeat,
+        rows.append(Row(f"{name}: every step, cold", fresh_process_seconds(code, repeat), repeat,
                         "import the three formulations", baseline))
     steps = 1000
     oscillator, _ = timed(lambda: rk4(lambda t, y: np.array([y[1], -y[0]]), [1.0, 0.0],

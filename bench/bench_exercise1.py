@@ -8,13 +8,11 @@ sympy and lib.symbols; for the vectorized accelerations, numpy's batched solve o
 from __future__ import annotations
 
 import importlib
-import statistics
-import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
-from run import Row, timed
+from run import Row, fresh_process_seconds, timed
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
@@ -25,18 +23,9 @@ FORMULATIONS = ("approach1", "approach2", "newton_euler")
 N = 100_000
 
 
-def _fresh(code: str, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, check=True,
-                             capture_output=True, text=True).stdout
-        times.append(float(out.split()[-1]))
-    return statistics.median(times)
-
-
 def measure(repeat: int) -> list[Row]:
     rows = []
-    baseline = _fresh(
+    baseline = fresh_process_seconds(
         "import time; s = time.perf_counter(); import sympy, lib.symbols; "
         "print(time.perf_counter() - s)", repeat)
     inputs = random_inputs(np.random.default_rng(0), N)
@@ -44,7 +33,7 @@ def measure(repeat: int) -> list[Row]:
     one = tuple({k: (v[..., 0] if k not in ("f1", "f2") else v[:, 0]) for k, v in d.items()}
                 for d in one)
     for name in FORMULATIONS:
-        cold = _fresh(
+        cold = fresh_process_seconds(
             "import time; s = time.perf_counter(); "
             f"from lib import {name}; import sys; sys.path.insert(0, 'tests'); "
             "from exercise1_reference import random_inputs; import numpy as np; "

@@ -48,6 +48,19 @@ def timed(function, repeat: int) -> tuple[float, list[float]]:
     return statistics.median(times), times
 
 
+def fresh_process_seconds(code: str, repeat: int, cwd: Path = HERE.parent) -> float:
+    """Median of what ``code`` prints last (a duration it measured itself) over ``repeat`` fresh
+    Python processes — for cold times, where nothing may be cached."""
+    import subprocess
+
+    times = []
+    for _ in range(repeat):
+        out = subprocess.run([sys.executable, "-c", code], cwd=cwd, check=True,
+                             capture_output=True, text=True).stdout
+        times.append(float(out.split()[-1]))
+    return statistics.median(times)
+
+
 def table(rows: list[Row]) -> str:
     lines = ["| measurement | median | runs | baseline | ratio | note |",
              "| --- | ---: | ---: | --- | ---: | --- |"]

@@ -113,3 +113,30 @@ def relative_error(got, expected):
     got, expected = np.asarray(got, float), np.asarray(expected, float)
     scale = np.maximum(np.abs(expected), 1.0)
     return np.max(np.abs(got - expected) / scale)
+
+
+#: A valid (params, state, forces) triple for the bad-input tests.
+GOOD = (
+    {"m1": 1.0, "m2": 2.0, "h": 0.5, "g": 9.81},
+    {"x1": 0, "y1": 0, "theta": 0.3, "x1_dot": 0, "y1_dot": 0, "theta_dot": 1},
+    {"f1": (0, 0), "f2": (1, 0)},
+)
+
+
+def good_inputs_with(which: int, key: str, value):
+    """GOOD with one entry replaced: ``which`` 0, 1, 2 picks params, state or forces."""
+    inputs = [dict(d) for d in GOOD]
+    inputs[which][key] = value
+    return inputs
+
+
+def rk4_final_state(rhs, y, dt, steps):
+    """The end state of a fixed-step RK4 integration of ẏ = rhs(y): the tests' own integrator,
+    kept independent of lib.simulate."""
+    for _ in range(steps):
+        k1 = rhs(y)
+        k2 = rhs(y + dt / 2 * k1)
+        k3 = rhs(y + dt / 2 * k2)
+        k4 = rhs(y + dt * k3)
+        y = y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return y

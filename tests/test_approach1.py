@@ -8,10 +8,13 @@ from lib import approach1
 from lib.symbols import ex1, t
 
 from exercise1_reference import (
+    GOOD,
     generalized_rhs,
+    good_inputs_with,
     random_inputs,
     reference_inputs,
     relative_error,
+    rk4_final_state,
 )
 
 RNG = np.random.default_rng(1)
@@ -55,14 +58,7 @@ def test_mass_matrix_is_symmetric_positive_definite():
         assert np.all(np.linalg.eigvalsh(numeric) > 0)
 
 
-def _rk4(rhs, y, dt, steps):
-    for _ in range(steps):
-        k1 = rhs(y)
-        k2 = rhs(y + dt / 2 * k1)
-        k3 = rhs(y + dt / 2 * k2)
-        k4 = rhs(y + dt * k3)
-        y = y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return y
+_rk4 = rk4_final_state
 
 
 def test_energy_is_conserved_without_applied_forces():
@@ -98,17 +94,7 @@ def test_scalars_in_floats_out():
     assert a["theta_ddot"] == pytest.approx(0.0)
 
 
-GOOD = (
-    {"m1": 1.0, "m2": 2.0, "h": 0.5, "g": 9.81},
-    {"x1": 0, "y1": 0, "theta": 0.3, "x1_dot": 0, "y1_dot": 0, "theta_dot": 1},
-    {"f1": (0, 0), "f2": (1, 0)},
-)
-
-
-def _with(which, key, value):
-    inputs = [dict(d) for d in GOOD]
-    inputs[which][key] = value
-    return inputs
+_with = good_inputs_with
 
 
 @pytest.mark.parametrize(

@@ -11,12 +11,15 @@ from lib.symbols import ex1, t, to_plain
 
 import exercise1_reference as ref
 from exercise1_reference import (
+    GOOD,
     cartesian_method,
     cartesian_rhs,
     generalized_rhs,
+    good_inputs_with,
     random_inputs,
     reference_inputs,
     relative_error,
+    rk4_final_state,
 )
 
 RNG = np.random.default_rng(2)
@@ -252,14 +255,7 @@ def test_substituted_equations_hold_on_the_true_motion():
 
 
 # --------------------------------------------------------------------------- integration
-def _rk4(rhs, y, dt, steps):
-    for _ in range(steps):
-        k1 = rhs(y)
-        k2 = rhs(y + dt / 2 * k1)
-        k3 = rhs(y + dt / 2 * k2)
-        k4 = rhs(y + dt * k3)
-        y = y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return y
+_rk4 = rk4_final_state
 
 
 def test_energy_is_conserved_and_the_rod_keeps_its_length():
@@ -294,17 +290,7 @@ def test_energy_is_conserved_and_the_rod_keeps_its_length():
 
 
 # --------------------------------------------------------------------------- bad input
-GOOD = (
-    {"m1": 1.0, "m2": 2.0, "h": 0.5, "g": 9.81},
-    {"x1": 0, "y1": 0, "theta": 0.3, "x1_dot": 0, "y1_dot": 0, "theta_dot": 1},
-    {"f1": (0, 0), "f2": (1, 0)},
-)
-
-
-def _with(which, key, value):
-    inputs = [dict(d) for d in GOOD]
-    inputs[which][key] = value
-    return inputs
+_with = good_inputs_with
 
 
 @pytest.mark.parametrize(

@@ -10,10 +10,13 @@ from lib import newton_euler as ne
 from lib.symbols import ex1, plain_name, t, to_plain
 
 from exercise1_reference import (
+    GOOD,
     generalized_rhs,
+    good_inputs_with,
     random_inputs,
     reference_inputs,
     relative_error,
+    rk4_final_state,
 )
 
 RNG = np.random.default_rng(3)
@@ -172,14 +175,7 @@ def test_cartesian_display_forms_are_the_same_with_the_coordinate_map():
         assert _zero(mapped(sp.Matrix([shown.lhs - shown.rhs])) - sp.Matrix([eq.lhs - eq.rhs]))
 
 
-def _rk4(rhs, y, dt, steps):
-    for _ in range(steps):
-        k1 = rhs(y)
-        k2 = rhs(y + dt / 2 * k1)
-        k3 = rhs(y + dt / 2 * k2)
-        k4 = rhs(y + dt * k3)
-        y = y + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return y
+_rk4 = rk4_final_state
 
 
 def test_energy_is_conserved_without_applied_forces():
@@ -221,17 +217,7 @@ def test_scalars_in_floats_out_and_arrays_broadcast():
     assert batch["y1_ddot"] == pytest.approx(a["y1_ddot"] - np.array([0.0, 1.0, 9.81]))
 
 
-GOOD = (
-    {"m1": 1.0, "m2": 2.0, "h": 0.5, "g": 9.81},
-    {"x1": 0, "y1": 0, "theta": 0.3, "x1_dot": 0, "y1_dot": 0, "theta_dot": 1},
-    {"f1": (0, 0), "f2": (1, 0)},
-)
-
-
-def _with(which, key, value):
-    inputs = [dict(d) for d in GOOD]
-    inputs[which][key] = value
-    return inputs
+_with = good_inputs_with
 
 
 @pytest.mark.parametrize(
