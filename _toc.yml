@@ -15,3 +15,10 @@ parts:
       - file: book/equivalence_ab
       - file: book/equivalence_ac
       - file: book/simulation
+  - caption: "Exercise 2: the four-bar linkage"
+    chapters:
+      - file: book/fourbar_kinematics
+      - file: book/fourbar_lagrange
+      - file: book/fourbar_newton_euler
+      - file: book/fourbar_forward_dynamics
+      - file: book/fourbar_motion

@@ -139,3 +139,12 @@ def test_pages_load_no_script_from_the_network(built):
         pytest.skip("npm is not installed, so the build fell back to loading MathJax from a CDN")
     mathjax = (html / "_static" / "mathjax" / "es5" / "tex-mml-chtml.js").read_text()
     assert "MathJax" in mathjax and len(mathjax) > 500_000  # the real file, not the CDN stub
+
+
+def test_animation_page_plays_every_frame_and_stays_under_5_mb(built):
+    html, _ = built
+    path = html / "book" / "fourbar_motion.html"
+    text = path.read_text()
+    assert len(re.findall(r"frames\[\d+\] = ", text)) == 60
+    assert path.stat().st_size < 5_000_000
+    assert "<img" not in text.split("frames[0]")[0].split("cell_output")[-1]  # no still figure

@@ -500,3 +500,25 @@ def test_docstring_examples():
     for module in (fb,):
         result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
         assert result.failed == 0 and result.attempted > 5
+
+
+def test_generalized_dynamics_rebuilds_the_torque_and_M_prime_is_dM_dtheta():
+    for lb, thetas in CASES[:60]:
+        for branch in fb.BRANCHES:
+            try:
+                M, dM, dV = fb.generalized_dynamics(lb, thetas, branch)
+            except ValueError:  # the crossed branch may be near a toggle at these states
+                continue
+            assert np.all(M > 0)
+            for thd, thdd in ((0.0, 0.0), (1.7, 0.0), (-0.6, 2.3)):
+                tau = fb.inverse_dynamics(lb, thetas, thd, thdd, branch)["tau"]
+                scale = 1.0 + np.abs(tau).max()
+                assert np.allclose(M * thdd + dM / 2 * thd**2 + dV, tau, rtol=0, atol=1e-9 * scale)
+            eps = 1e-6
+            ahead = fb.generalized_dynamics(lb, thetas + eps, branch)
+            behind = fb.generalized_dynamics(lb, thetas - eps, branch)
+            assert np.allclose((ahead[0] - behind[0]) / (2 * eps), dM, rtol=1e-5, atol=1e-5)
+    with pytest.raises(ValueError, match="cannot close"):
+        fb.generalized_dynamics(fb.FourBar(2.0, 2.0, 2.0, 3.5, 1, 1, 1), 2.5)
+    with pytest.raises(ValueError, match="unknown branch"):
+        fb.generalized_dynamics(SAMPLE[0], 0.3, "upper")
