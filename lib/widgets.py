@@ -7,6 +7,11 @@ controls and the initial figure show; moving them needs a live kernel (see the R
 
 - :class:`Exercise1Explorer` — initial conditions and constant applied forces of exercise 1;
   the motion of the two particles from the three formulations, overlaid (they coincide).
+- :class:`FourbarExplorer` — the four-bar's lengths, masses, inertias, crank speed and branch,
+  and a Play control for θ: the linkage with its coupler-point trace, and τ(t) over one crank
+  revolution at constant speed with a marker at the current instant (optionally the pin-force
+  magnitudes). Geometry that cannot turn a full revolution, or passes a toggle position, shows
+  a message with the θ range that does work — never a traceback.
 """
 
 from __future__ import annotations
@@ -19,8 +24,9 @@ from IPython.display import Image, display
 from matplotlib.figure import Figure
 
 from lib import exercise1_simulation as sim
+from lib import fourbar, fourbar_plots
 
-__all__ = ["Exercise1Explorer"]
+__all__ = ["Exercise1Explorer", "FourbarExplorer"]
 
 _STYLES = {  # the three formulations: drawn on top of each other, distinguishable
     "approach1": {"lw": 5, "alpha": 0.35, "label": "Approach 1"},
@@ -127,4 +133,131 @@ class Exercise1Explorer:
 
     def _ipython_display_(self):
         self.update()
+        display(self.widget)
+
+
+class FourbarExplorer:
+    """Explore the four-bar: change the linkage, watch it turn and see the driving torque.
+
+    ``update_linkage`` runs when a parameter changes (new geometry, new torque curve);
+    ``update_frame`` when only the crank angle moves (the Play control): it moves the existing
+    artists. Both redraw the one figure.
+
+    >>> explorer = FourbarExplorer()
+    >>> explorer.update_linkage()
+    >>> explorer.grashof_label.value.startswith("crank-rocker")
+    True
+    >>> explorer.controls["g"].value = 9.0   # the crank can no longer reach: a message
+    >>> "cannot" in explorer.message.value
+    True
+    """
+
+    FRAMES = 72  # crank angles per revolution
+
+    def __init__(self):
+        self.controls = {
+            "a": _slider("a (m)", 1.0, 0.2, 5.0, 0.05), "h": _slider("h (m)", 3.0, 0.2, 5.0, 0.05),
+            "b": _slider("b (m)", 2.5, 0.2, 5.0, 0.05), "g": _slider("g (m)", 3.0, 0.2, 10.0, 0.05),
+            "m1": _slider("m₁ (kg)", 1.0, 0.1, 10.0, 0.1),
+            "m2": _slider("m₂ (kg)", 2.0, 0.1, 10.0, 0.1),
+            "m3": _slider("m₃ (kg)", 1.5, 0.1, 10.0, 0.1),
+            "I1": _slider("I₁", 0.0, 0.0, 5.0, 0.05), "I2": _slider("I₂", 0.0, 0.0, 5.0, 0.05),
+            "I3": _slider("I₃", 0.0, 0.0, 5.0, 0.05),
+            "omega": _slider("ω (rad/s)", 6.28, 0.5, 20.0, 0.1),
+        }
+        self.branch = widgets.Dropdown(options=list(fourbar.BRANCHES), value="open",
+                                       description="branch", layout={"width": "200px"})
+        self.pin_forces = widgets.Checkbox(value=False, description="pin forces |F|")
+        self.frame = widgets.IntSlider(value=0, min=0, max=self.FRAMES - 1,
+                                       description="frame", layout={"width": "300px"})
+        self.play = widgets.Play(value=0, min=0, max=self.FRAMES - 1, interval=80,
+                                 description="play")
+        widgets.jslink((self.play, "value"), (self.frame, "value"))
+        self.grashof_label = widgets.HTML()
+        self.message = widgets.HTML()
+        self.output = widgets.Output()
+        self.figure = Figure(figsize=(9, 3.8), dpi=80)
+        self.ax_link, self.ax_tau = self.figure.subplots(1, 2, width_ratios=[1.2, 1])
+        self.tau_line, = self.ax_tau.plot([], [], color="C0", label="τ")
+        self.marker, = self.ax_tau.plot([], [], "o", color="C3", ms=7)
+        self.force_lines = {pin: self.ax_tau.plot([], [], lw=1, label=f"|F_{pin}|")[0]
+                            for pin in "OABC"}
+        self.ax_tau.set(xlabel="t (s)", ylabel="τ (N·m)  /  |F| (N)")
+        self.ax_tau.grid(alpha=0.3)
+        self.drawing = None
+        self.lb = None
+        self.times = self.thetas = self.tau = None
+        for control in (*self.controls.values(), self.branch, self.pin_forces):
+            control.observe(self.update_linkage, names="value")
+        self.frame.observe(self.update_frame, names="value")
+        grid = widgets.GridBox([*self.controls.values(), self.branch, self.pin_forces],
+                               layout={"grid_template_columns": "repeat(3, 310px)"})
+        self.widget = widgets.VBox([grid, widgets.HBox([self.play, self.frame]),
+                                    self.grashof_label, self.message, self.output])
+
+    def _linkage(self):
+        values = {k: w.value for k, w in self.controls.items() if k != "omega"}
+        return fourbar.FourBar(**values)
+
+    def update_linkage(self, _change=None) -> None:
+        """New parameters: check the linkage, recompute one revolution, redraw."""
+        try:
+            lb = self._linkage()
+            result = fourbar.grashof(lb)
+        except ValueError as error:
+            self._refuse(str(error))
+            return
+        self.grashof_label.value = (f"{result.label}; assembles for θ in {result.describe()}")
+        if not result.full_revolution:
+            self._refuse("this linkage cannot turn a full crank revolution; it assembles only "
+                         f"for θ in {result.describe()}")
+            return
+        omega = self.controls["omega"].value
+        period = 2 * np.pi / omega
+        times = np.linspace(0.0, period, self.FRAMES)
+        thetas = omega * times
+        try:
+            dynamics = fourbar.inverse_dynamics(lb, thetas, omega, 0.0, branch=self.branch.value)
+        except ValueError as error:  # a toggle position inside the revolution
+            self._refuse(f"{error} — try the other branch or other lengths")
+            return
+        self.lb, self.times, self.thetas, self.tau = lb, times, thetas, dynamics["tau"]
+        self.message.value = ""
+        self.ax_link.cla()
+        self.drawing = fourbar_plots.draw_linkage(self.ax_link, lb, float(thetas[0]),
+                                                  self.branch.value)
+        curve = fourbar_plots.coupler_curve(lb, thetas, self.branch.value)
+        self.ax_link.plot(curve[:, 0], curve[:, 1], color="0.6", lw=1, ls="--", zorder=0)
+        fourbar_plots.fit_view(self.ax_link, self.drawing, curve)
+        self.tau_line.set_data(times, self.tau)
+        magnitudes = fourbar_plots.pin_force_magnitudes(dynamics)
+        for pin, line in self.force_lines.items():
+            line.set_data(times, magnitudes[pin])
+            line.set_visible(self.pin_forces.value)
+        self.ax_tau.legend(loc="upper right", fontsize=7)
+        self.ax_tau.relim(visible_only=True)
+        self.ax_tau.autoscale_view()
+        self.update_frame()
+
+    def update_frame(self, _change=None) -> None:
+        """The crank angle moved: move the linkage and the marker, redraw."""
+        if self.drawing is None:
+            return
+        k = self.frame.value
+        self.drawing.update(float(self.thetas[k]))
+        self.marker.set_data([self.times[k]], [self.tau[k]])
+        self._show()
+
+    def _refuse(self, text: str) -> None:
+        self.message.value = f"<b>Cannot show this linkage:</b> {text}"
+        self.drawing = None
+
+    def _show(self) -> None:
+        buffer = io.BytesIO()
+        self.figure.savefig(buffer, format="png")
+        self.output.outputs = ()
+        self.output.append_display_data(Image(buffer.getvalue()))
+
+    def _ipython_display_(self):
+        self.update_linkage()
         display(self.widget)

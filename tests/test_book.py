@@ -32,7 +32,8 @@ def built(tmp_path_factory, artifacts):
     log = result.stdout + result.stderr
     (artifacts / "book-build.log").write_text(log)
     assert result.returncode == 0, log[-4000:]
-    return out / "_build" / "html", log
+    yield out / "_build" / "html", log
+    shutil.rmtree(out, ignore_errors=True)
 
 
 def page(html: Path, name: str) -> str:
@@ -124,7 +125,6 @@ def test_glossary_terms_are_linkable(built):
 
 def test_build_output_stays_out_of_the_sources(built):
     assert not (ROOT / "book" / "_build").exists()
-    shutil.rmtree(built[0].parent.parent, ignore_errors=True)
 
 
 def test_pages_load_no_script_from_the_network(built):
@@ -147,4 +147,4 @@ def test_animation_page_plays_every_frame_and_stays_under_5_mb(built):
     text = path.read_text()
     assert len(re.findall(r"frames\[\d+\] = ", text)) == 60
     assert path.stat().st_size < 5_000_000
-    assert "<img" not in text.split("frames[0]")[0].split("cell_output")[-1]  # no still figure
+    assert "../_images/" not in text  # no stray still figure beside the player

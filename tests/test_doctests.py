@@ -11,7 +11,8 @@ import lib
 
 MODULES = sorted(m.name for m in pkgutil.iter_modules(lib.__path__, "lib."))
 # modules whose behaviour is all in figures, commands or tables, without docstring examples
-WITHOUT_EXAMPLES = {"lib.figures", "lib.tasks", "lib.exercise1", "lib.exercise1_mistakes"}
+WITHOUT_EXAMPLES = {"lib.figures", "lib.tasks", "lib.exercise1", "lib.exercise1_mistakes",
+                    "lib.animation"}
 
 
 @pytest.mark.parametrize("name", MODULES)

@@ -28,3 +28,41 @@ def test_three_formulations_are_drawn_on_the_same_path():
     explorer.update()
     paths = [np.array(q1.get_xydata()) for q1, _ in explorer.lines.values()]
     assert np.allclose(paths[0], paths[1], atol=1e-9) and np.allclose(paths[0], paths[2])
+
+
+def test_fourbar_explorer_moves_its_artists_and_redraws_the_torque():
+    from lib.widgets import FourbarExplorer
+
+    explorer = FourbarExplorer()
+    explorer.update_linkage()
+    figure, tau_line = explorer.figure, explorer.tau_line
+    pin_a = explorer.drawing.pins["A"]
+    before = pin_a.center
+    explorer.frame.value = 18  # a quarter turn of the Play control
+    assert pin_a.center != before and explorer.drawing.pins["A"] is pin_a
+    assert explorer.marker.get_xdata()[0] == explorer.times[18]
+    tau_before = np.array(tau_line.get_ydata())
+    explorer.controls["m2"].value = 6.0
+    assert explorer.figure is figure and explorer.tau_line is tau_line
+    assert not np.allclose(tau_line.get_ydata(), tau_before)
+    assert explorer.grashof_label.value.startswith("crank-rocker")
+    assert explorer.message.value == ""
+    assert len(explorer.output.outputs) == 1
+
+
+def test_fourbar_explorer_explains_instead_of_failing():
+    from lib.widgets import FourbarExplorer
+
+    explorer = FourbarExplorer()
+    explorer.update_linkage()
+    explorer.controls["g"].value = 9.0  # nothing can close
+    assert "Cannot show this linkage" in explorer.message.value
+    explorer.controls["g"].value = 3.0
+    explorer.controls["a"].value = 2.8  # a rocking crank: only part of the revolution works
+    assert "cannot turn a full crank revolution" in explorer.message.value
+    assert "rad" in explorer.message.value  # the θ range that does work
+    explorer.frame.value = 5  # moving the crank with nothing to show is harmless
+    explorer.controls["a"].value = 1.0
+    assert explorer.message.value == ""
+    explorer.pin_forces.value = True
+    assert all(line.get_visible() for line in explorer.force_lines.values())

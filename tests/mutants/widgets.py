@@ -14,8 +14,21 @@ MUTANTS = [
         "pass",
     ),
     (
-        "images pile up in the output",
-        "self.output.outputs = ()\n",
-        "\n",
+        "images pile up in the exercise-1 output",
+        "        # and keeps exactly one image in the embedded widget state)\n"
+        "        self.output.outputs = ()\n",
+        "        # and keeps exactly one image in the embedded widget state)\n",
+    ),
+]
+MUTANTS += [
+    (
+        "Play moves nothing",
+        'self.frame.observe(self.update_frame, names="value")',
+        "pass",
+    ),
+    (
+        "partial-revolution linkages drawn anyway",
+        "        if not result.full_revolution:",
+        "        if False:",
     ),
 ]
