@@ -35,6 +35,16 @@ _STYLES = {  # the three formulations: drawn on top of each other, distinguishab
 }
 
 
+def _show_figure(figure: Figure, output: widgets.Output) -> None:
+    """Render the figure to PNG and make it the Output's only content. Setting the contents
+    directly works with or without a kernel capturing output, and keeps exactly one image in
+    the embedded widget state."""
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png")
+    output.outputs = ()
+    output.append_display_data(Image(buffer.getvalue()))
+
+
 def _slider(description, value, low, high, step, unit=""):
     return widgets.FloatSlider(
         value=value, min=low, max=high, step=step, description=description,
@@ -124,12 +134,7 @@ class Exercise1Explorer:
         self._show()
 
     def _show(self) -> None:
-        buffer = io.BytesIO()
-        self.figure.savefig(buffer, format="png")
-        # set the Output's contents directly (works with or without a kernel capturing output,
-        # and keeps exactly one image in the embedded widget state)
-        self.output.outputs = ()
-        self.output.append_display_data(Image(buffer.getvalue()))
+        _show_figure(self.figure, self.output)
 
     def _ipython_display_(self):
         self.update()
@@ -253,10 +258,7 @@ class FourbarExplorer:
         self.drawing = None
 
     def _show(self) -> None:
-        buffer = io.BytesIO()
-        self.figure.savefig(buffer, format="png")
-        self.output.outputs = ()
-        self.output.append_display_data(Image(buffer.getvalue()))
+        _show_figure(self.figure, self.output)
 
     def _ipython_display_(self):
         self.update_linkage()

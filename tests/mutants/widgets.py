@@ -14,10 +14,9 @@ MUTANTS = [
         "pass",
     ),
     (
-        "images pile up in the exercise-1 output",
-        "        # and keeps exactly one image in the embedded widget state)\n"
-        "        self.output.outputs = ()\n",
-        "        # and keeps exactly one image in the embedded widget state)\n",
+        "images pile up in the output",
+        "    output.outputs = ()\n",
+        "\n",
     ),
 ]
 MUTANTS += [
