@@ -30,6 +30,7 @@ __all__ = [
     "FORCE_KEYS",
     "PARAM_KEYS",
     "STATE_KEYS",
+    "cartesian_state",
     "evaluate",
     "kinetic_energy",
     "lambdify_plain",
@@ -136,6 +137,20 @@ def evaluate(function, arguments, names) -> dict[str, np.ndarray | float]:
     return out
 
 
+def cartesian_state(params, state) -> dict:
+    """Approach 2's Cartesian state (q1, q2, q̇1, q̇2) of a state in (x1, y1, θ) and rates, by
+    the coordinate map q2 = q1 + h (cos θ, sin θ) and its time derivative (numbers or arrays).
+    """
+    h, theta, w = params["h"], state["theta"], state["theta_dot"]
+    return {
+        "x1": state["x1"], "y1": state["y1"],
+        "x2": state["x1"] + h * np.cos(theta), "y2": state["y1"] + h * np.sin(theta),
+        "x1_dot": state["x1_dot"], "y1_dot": state["y1_dot"],
+        "x2_dot": state["x1_dot"] - h * np.sin(theta) * w,
+        "y2_dot": state["y1_dot"] + h * np.cos(theta) * w,
+    }
+
+
 def substitute(expr, params, state, forces, accelerations=None):
     """Value of a sympy expression (or matrix) of exercise 1 at one numeric state: the
     parameters, the coordinates x1, y1, θ and their rates, the applied forces and — when the
@@ -149,12 +164,10 @@ def substitute(expr, params, state, forces, accelerations=None):
             subs[q.diff(t, 2)] = accelerations[f"{name}_ddot"]
         subs[q.diff(t)] = state[f"{name}_dot"]
         subs[q] = state[name]
-    h, theta = params["h"], state["theta"]
-    x2 = state["x1"] + h * np.cos(theta)
-    y2 = state["y1"] + h * np.sin(theta)
-    x2_dot = state["x1_dot"] - h * np.sin(theta) * state["theta_dot"]
-    y2_dot = state["y1_dot"] + h * np.cos(theta) * state["theta_dot"]
-    for q, value, rate, key in ((ex1.x2, x2, x2_dot, "x2_ddot"), (ex1.y2, y2, y2_dot, "y2_ddot")):
+    h = params["h"]
+    c = cartesian_state(params, state)
+    for q, key in ((ex1.x2, "x2"), (ex1.y2, "y2")):
+        value, rate, key = c[key], c[f"{key}_dot"], f"{key}_ddot"
         if accelerations is not None and key in accelerations:
             subs[q.diff(t, 2)] = accelerations[key]
         subs[q.diff(t)] = rate

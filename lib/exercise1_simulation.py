@@ -69,15 +69,9 @@ def simulate_all(params, state, forces, *, t_end: float, dt: float) -> dict:
 
 
 def cartesian_initial_state(params, state) -> dict:
-    """The Cartesian state (q1, q2, q̇1, q̇2) of a generalized one, by the coordinate map."""
-    h, theta, w = params["h"], state["theta"], state["theta_dot"]
-    return {
-        "x1": state["x1"], "y1": state["y1"],
-        "x2": state["x1"] + h * np.cos(theta), "y2": state["y1"] + h * np.sin(theta),
-        "x1_dot": state["x1_dot"], "y1_dot": state["y1_dot"],
-        "x2_dot": state["x1_dot"] - h * np.sin(theta) * w,
-        "y2_dot": state["y1_dot"] + h * np.cos(theta) * w,
-    }
+    """The Cartesian state (q1, q2, q̇1, q̇2) of a generalized one, by the coordinate map
+    (:func:`lib.exercise1.cartesian_state`)."""
+    return exercise1.cartesian_state(params, state)
 
 
 def simulate_cartesian(params, state, forces, *, t_end: float, dt: float,

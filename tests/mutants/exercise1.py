@@ -1,8 +1,13 @@
 """Planted mistakes for lib/exercise1.py (see tests/mutation_check.py)."""
 
 MODULE = "lib/exercise1.py"
-TESTS = ["tests/test_approach1.py"]
+TESTS = ["tests/test_approach1.py", "tests/test_exercise1_simulation.py"]
 MUTANTS = [
+    (
+        "particle 2's velocity without the rod's turning",
+        '"x2_dot": state["x1_dot"] - h * np.sin(theta) * w,',
+        '"x2_dot": state["x1_dot"],',
+    ),
     (
         "gravity along +y in the potential",
         "return ex1.m1 * ex1.g * q1[1] + ex1.m2 * ex1.g * q2[1]",

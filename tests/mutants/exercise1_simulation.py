@@ -4,11 +4,6 @@ MODULE = "lib/exercise1_simulation.py"
 TESTS = ["tests/test_exercise1_simulation.py"]
 MUTANTS = [
     (
-        "particle 2's initial velocity without the rod's turning",
-        '"x2_dot": state["x1_dot"] - h * np.sin(theta) * w,',
-        '"x2_dot": state["x1_dot"],',
-    ),
-    (
         "Baumgarte gains ignored",
         "q_ddot = compiled(*p, *y, *f, alpha, beta)[:4]",
         "q_ddot = compiled(*p, *y, *f, 0.0, 0.0)[:4]",
