@@ -19,6 +19,7 @@ exclude_patterns:
   - .ruff_cache
   - "*.egg-info"
   - "**.ipynb_checkpoints"
+  - book/_static
 
 execute:
   # Every notebook runs in every build; cached results are reused only when the notebook's
@@ -49,20 +50,31 @@ repository:
   branch: main
   path_to_book: ""
 
+# The rocket button on each notebook page opens it live in JupyterLab on mybinder.org, built
+# from `repository: url` above (a placeholder until the book has its public repository).
 launch_buttons:
   notebook_interface: jupyterlab
-  binderhub_url: ""
+  binderhub_url: "https://mybinder.org"
   colab_url: ""
   thebe: false
 
 sphinx:
+  # lib/book_html.py: fixes so that every page loads without a browser console error
+  extra_extensions:
+    - lib.book_html
   config:
+    # pydata-sphinx-theme reads the initial light/dark mode from the page context; unset, the
+    # browser console reports "Got invalid theme mode"
+    html_context:
+      default_mode: light
     # JavaScript served by the book itself (no CDN): `python3 -m lib.tasks book` fetches the
     # pinned packages into _build/vendor/ with npm, and Sphinx copies them into _static/.
-    html_static_path: ["_build/vendor"]
+    # book/_static/ holds the book's own small scripts (widgets-offline.js, see lib/book_html.py).
+    html_static_path: ["_build/vendor", "book/_static"]
     mathjax_path: mathjax/es5/tex-mml-chtml.js
     nb_ipywidgets_js:
       requirejs/require.js: {}
+      widgets-offline.js: {}
       html-manager/dist/embed-amd.js: {}
     # sympy's typeset output (text/latex) is preferred to its PNG rendering
     nb_mime_priority_overrides:

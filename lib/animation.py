@@ -49,7 +49,7 @@ def fourbar_revolution(lb: fourbar.FourBar, *, omega: float = 2 * np.pi, frames:
     drawing = fourbar_plots.draw_linkage(ax_link, lb, float(thetas[0]), branch)
     curve = fourbar_plots.coupler_curve(lb, omega * dense_t, branch)
     ax_link.plot(curve[:, 0], curve[:, 1], color="0.6", lw=1, ls="--", zorder=0)
-    fourbar_plots.fit_view(ax_link, drawing, curve)
+    fourbar_plots.fit_motion(ax_link, lb, omega * dense_t, branch, curve)
     ax_link.set_title("linkage and coupler curve")
     ax_tau.plot(dense_t, dense["tau"], color="C0")
     marker, = ax_tau.plot([times[0]], [tau[0]], "o", color="C3", ms=8)

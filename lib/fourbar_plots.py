@@ -39,6 +39,7 @@ __all__ = [
     "coupler_curve",
     "draw_coupler_curve",
     "draw_linkage",
+    "fit_motion",
     "fit_view",
     "frame_strip",
     "linkage_points",
@@ -219,6 +220,12 @@ def fit_view(ax, *shown, margin: float = 0.35) -> None:
     ax.set_aspect("equal")
     ax.set_axis_off()
 
+
+def fit_motion(ax, lb: fourbar.FourBar, thetas, branch: str = "open", *shown) -> None:
+    """:func:`fit_view` to every pin position over the crank angles ``thetas`` (and to
+    ``shown``), so that nothing leaves the view while the linkage moves."""
+    pins = linkage_points(lb, np.asarray(thetas, dtype=float), branch)
+    fit_view(ax, pins["A"], pins["B"], pins["O"], pins["C"], *shown)
 
 
 # =========================================================================== coupler curve

@@ -49,7 +49,7 @@ def _slider(description, value, low, high, step, unit=""):
     return widgets.FloatSlider(
         value=value, min=low, max=high, step=step, description=description,
         continuous_update=False, readout_format=".2f",
-        style={"description_width": "70px"}, layout={"width": "300px"},
+        style={"description_width": "80px"}, layout={"width": "245px"},
         tooltip=unit,
     )
 
@@ -96,7 +96,7 @@ class Exercise1Explorer:
         for control in self.controls.values():
             control.observe(self.update, names="value")
         grid = widgets.GridBox(list(self.controls.values()),
-                               layout={"grid_template_columns": "repeat(2, 310px)"})
+                               layout={"grid_template_columns": "repeat(2, 250px)"})
         self.widget = widgets.VBox([grid, self.message, self.output])
 
     def _inputs(self):
@@ -166,8 +166,9 @@ class FourbarExplorer:
             "m1": _slider("m₁ (kg)", 1.0, 0.1, 10.0, 0.1),
             "m2": _slider("m₂ (kg)", 2.0, 0.1, 10.0, 0.1),
             "m3": _slider("m₃ (kg)", 1.5, 0.1, 10.0, 0.1),
-            "I1": _slider("I₁", 0.0, 0.0, 5.0, 0.05), "I2": _slider("I₂", 0.0, 0.0, 5.0, 0.05),
-            "I3": _slider("I₃", 0.0, 0.0, 5.0, 0.05),
+            "I1": _slider("I₁ (kg m²)", 0.0, 0.0, 5.0, 0.05),
+            "I2": _slider("I₂ (kg m²)", 0.0, 0.0, 5.0, 0.05),
+            "I3": _slider("I₃ (kg m²)", 0.0, 0.0, 5.0, 0.05),
             "omega": _slider("ω (rad/s)", 6.28, 0.5, 20.0, 0.1),
         }
         self.branch = widgets.Dropdown(options=list(fourbar.BRANCHES), value="open",
@@ -196,7 +197,7 @@ class FourbarExplorer:
             control.observe(self.update_linkage, names="value")
         self.frame.observe(self.update_frame, names="value")
         grid = widgets.GridBox([*self.controls.values(), self.branch, self.pin_forces],
-                               layout={"grid_template_columns": "repeat(3, 310px)"})
+                               layout={"grid_template_columns": "repeat(3, 250px)"})
         self.widget = widgets.VBox([grid, widgets.HBox([self.play, self.frame]),
                                     self.grashof_label, self.message, self.output])
 
@@ -212,7 +213,9 @@ class FourbarExplorer:
         except ValueError as error:
             self._refuse(str(error))
             return
-        self.grashof_label.value = (f"{result.label}; assembles for θ in {result.describe()}")
+        where = ("at every crank angle (a full revolution)" if result.full_revolution
+                 else f"only for θ in {result.describe()}")
+        self.grashof_label.value = f"{result.label}; assembles {where}"
         if not result.full_revolution:
             self._refuse("this linkage cannot turn a full crank revolution; it assembles only "
                          f"for θ in {result.describe()}")
@@ -233,13 +236,14 @@ class FourbarExplorer:
                                                   self.branch.value)
         curve = fourbar_plots.coupler_curve(lb, thetas, self.branch.value)
         self.ax_link.plot(curve[:, 0], curve[:, 1], color="0.6", lw=1, ls="--", zorder=0)
-        fourbar_plots.fit_view(self.ax_link, self.drawing, curve)
+        fourbar_plots.fit_motion(self.ax_link, lb, thetas, self.branch.value, curve)
         self.tau_line.set_data(times, self.tau)
         magnitudes = fourbar_plots.pin_force_magnitudes(dynamics)
         for pin, line in self.force_lines.items():
             line.set_data(times, magnitudes[pin])
             line.set_visible(self.pin_forces.value)
-        self.ax_tau.legend(loc="upper right", fontsize=7)
+        shown = [self.tau_line, *(self.force_lines.values() if self.pin_forces.value else ())]
+        self.ax_tau.legend(handles=shown, loc="upper right", fontsize=7)
         self.ax_tau.relim(visible_only=True)
         self.ax_tau.autoscale_view()
         self.update_frame()

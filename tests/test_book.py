@@ -4,10 +4,14 @@ The build runs into a temporary folder with a cold execution cache, so every not
 executed; any notebook error or Sphinx warning fails it (-W -n --keep-going).
 """
 
+import functools
+import http.server
+import os
 import re
 import shutil
 import subprocess
 import sys
+import threading
 from pathlib import Path
 
 import pytest
@@ -148,3 +152,143 @@ def test_animation_page_plays_every_frame_and_stays_under_5_mb(built):
     assert len(re.findall(r"frames\[\d+\] = ", text)) == 60
     assert path.stat().st_size < 5_000_000
     assert "../_images/" not in text  # no stray still figure beside the player
+
+
+
+def test_live_pages_launch_in_jupyterlab_and_say_the_widgets_need_a_kernel(built):
+    html, _ = built
+    text = page(html, "book/fourbar_motion")
+    repository = yaml.safe_load((ROOT / "_config.yml").read_text())["repository"]["url"]
+    slug = repository.removeprefix("https://github.com/")
+    assert (f'href="https://mybinder.org/v2/gh/{slug}/main?urlpath=lab/tree/'
+            'book/fourbar_motion.ipynb"') in text
+    words = re.sub(r"<[^>]+>", "", text)
+    assert "needs a live kernel" in words and "python3 -m lib.tasks lab" in words
+
+
+# --- In a real browser -------------------------------------------------------------------------
+# Headless Chromium (Debian's `chromium`; .ci/run installs it) driven by playwright, on the
+# built book served from 127.0.0.1 with every other request refused: what a reader sees offline.
+
+BROWSER_FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+
+
+def _chromium() -> str | None:
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        if path := shutil.which(name):
+            return path
+    return None
+
+
+@pytest.fixture(scope="module")
+def browser():
+    executable = _chromium()
+    if executable is None:
+        if os.environ.get("BOOK_REQUIRE_BROWSER"):
+            pytest.fail("BOOK_REQUIRE_BROWSER is set but no chromium is on PATH")
+        pytest.skip("no Chromium on PATH: install Debian's `chromium` package "
+                    "(`apt-get install chromium`, as .ci/run does) to run the browser tests")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=executable, args=BROWSER_FLAGS)
+        yield browser
+        browser.close()
+
+
+@pytest.fixture(scope="module")
+def served(built):
+    """The built book over http://127.0.0.1:<port>/."""
+    html, _ = built
+
+    class Quiet(http.server.SimpleHTTPRequestHandler):
+        def log_message(self, *args):
+            pass
+
+    server = http.server.ThreadingHTTPServer(
+        ("127.0.0.1", 0), functools.partial(Quiet, directory=str(html)))
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://127.0.0.1:{server.server_port}/"
+    server.shutdown()
+
+
+class Visit:
+    """One page in a fresh browser tab, with what went wrong while it loaded."""
+
+    def __init__(self, browser, base: str, name: str):
+        self.page = browser.new_page(viewport={"width": 1400, "height": 1000})
+        self.errors, self.remote, self.missing, self.loaded = [], [], [], []
+        self.page.on("console", lambda m: m.type == "error" and self.errors.append(m.text))
+        self.page.on("pageerror", lambda e: self.errors.append(str(e)))
+        self.page.on("response", lambda r: (self.missing if r.status >= 400 else self.loaded)
+                     .append(r.url))
+
+        def local_only(route):
+            if route.request.url.startswith(base):
+                route.continue_()
+            else:
+                self.remote.append(route.request.url)
+                route.abort()
+
+        self.page.route("**/*", local_only)
+        self.page.goto(base + name, wait_until="networkidle")
+        self.page.wait_for_timeout(300)  # scripts that run after the load event
+
+    def problems(self) -> dict:
+        return {k: v for k, v in (("console errors", self.errors), ("remote requests", self.remote),
+                                  ("missing files", self.missing)) if v}
+
+
+def test_four_bar_page_in_a_browser_widgets_render_animation_plays_no_errors(
+        browser, served, artifacts):
+    visit = Visit(browser, served, "book/fourbar_motion.html")
+    page = visit.page
+    try:
+        # The explorer's controls, from the embedded widget state: 11 parameter sliders and the
+        # frame slider, the branch, the pin-force toggle, Play; and its first figure.
+        page.wait_for_function("document.querySelectorAll('.widget-slider').length >= 12",
+                               timeout=30_000)
+        assert page.locator(".widget-slider").count() == 12
+        assert page.locator(".widget-dropdown select").count() == 1
+        assert page.locator(".widget-checkbox input").count() == 1
+        assert page.locator(".widget-play button").count() >= 2
+        assert page.locator(".widget-output img").count() == 1
+        labels = page.locator(".widget-label").all_inner_texts()
+        assert "ω (rad/s)" in labels and "branch" in labels, labels
+        # the widget manager's icon fonts came from the book's own files (not a CDN, not a 404)
+        fonts = [url for url in visit.loaded if re.search(r"\.(woff2?|ttf)$", url)]
+        assert any("/_static/html-manager/dist/" in url for url in fonts), fonts
+        # MathJax typeset the page's math
+        assert page.locator("mjx-container").count() > 0
+
+        # The static animation: pressing its Play button moves to other frames.
+        image = page.locator("img[id^=_anim_img]")
+        first = image.get_attribute("src")
+        page.locator(".anim-buttons button[title=Play]").click()
+        page.wait_for_function(
+            "src => document.querySelector('img[id^=_anim_img]').src !== src", arg=first,
+            timeout=10_000)
+        page.wait_for_timeout(500)
+        slider = page.locator("input[id^=_anim_slider]")
+        assert int(slider.input_value()) > 0
+        page.locator(".anim-buttons button[title=Pause]").click()
+        page.locator("img[id^=_anim_img]").scroll_into_view_if_needed()
+        page.screenshot(path=artifacts / "fourbar_motion.png", full_page=True)
+
+        assert not visit.problems(), visit.problems()
+    finally:
+        page.close()
+
+
+@pytest.mark.parametrize("name", [
+    "index.html", "book/statement.html", "book/notation.html", "book/approach1.html",
+    "book/equivalence_ab.html", "book/simulation.html", "book/fourbar_newton_euler.html",
+])
+def test_pages_load_offline_without_console_errors(browser, served, name):
+    visit = Visit(browser, served, name)
+    try:
+        assert not visit.problems(), visit.problems()
+    finally:
+        visit.page.close()

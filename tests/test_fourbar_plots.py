@@ -187,3 +187,18 @@ def test_figures_render_to_png_without_pyplot():
         assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 5_000
         assert "<svg" in figure._repr_svg_()  # shows itself in a notebook
     assert plt.get_fignums() == []  # no stray pyplot figure
+
+
+def test_fit_motion_keeps_every_pin_in_view_over_the_revolution():
+    lb = CRANK_ROCKER
+    thetas = np.linspace(0.0, 2 * np.pi, 73)
+    ax = Figure().subplots()
+    drawing = fp.draw_linkage(ax, lb, 0.0)
+    fp.fit_motion(ax, lb, thetas, "open")
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    pins = fp.linkage_points(lb, thetas)
+    for name in "OABC":
+        x, y = pins[name][:, 0], pins[name][:, 1]
+        assert np.all((x0 < x) & (x < x1) & (y0 < y) & (y < y1)), name
+    # A at θ = π is at x = −a, left of everything the first frame shows
+    assert x0 < -lb.a < drawing.points["O"][0]
