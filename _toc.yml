@@ -22,3 +22,7 @@ parts:
       - file: book/fourbar_newton_euler
       - file: book/fourbar_forward_dynamics
       - file: book/fourbar_motion
+  - caption: Assignments
+    chapters:
+      - file: book/assignments/homework
+      - file: book/assignments/grading

@@ -1,5 +1,6 @@
 """The examples in lib's docstrings are true (they double as documentation). Every module of
-lib/ is collected, so a new module's examples are tested without anyone adding it here."""
+lib/ and of its packages is collected, so a new module's examples are tested without anyone
+adding it here."""
 
 import doctest
 import importlib
@@ -9,10 +10,11 @@ import pytest
 
 import lib
 
-MODULES = sorted(m.name for m in pkgutil.iter_modules(lib.__path__, "lib."))
+MODULES = sorted(m.name for m in pkgutil.walk_packages(lib.__path__, "lib."))
 # modules whose behaviour is all in figures, commands or tables, without docstring examples
 WITHOUT_EXAMPLES = {"lib.figures", "lib.tasks", "lib.exercise1", "lib.exercise1_mistakes",
-                    "lib.animation"}
+                    "lib.animation", "lib.grade", "lib.grading", "lib.grading.runner",
+                    "lib.grading.sandbox", "lib.grading.fingerprints"}
 
 
 @pytest.mark.parametrize("name", MODULES)
