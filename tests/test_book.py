@@ -166,6 +166,16 @@ def test_live_pages_launch_in_jupyterlab_and_say_the_widgets_need_a_kernel(built
     assert "needs a live kernel" in words and "python3 -m lib.tasks lab" in words
 
 
+
+def test_the_assignment_page_lists_the_answer_variables_and_runs_its_checks(built):
+    html, _ = built
+    words = re.sub(r"<[^>]+>", "", page(html, "book/assignments/homework"))
+    for part in ("1a", "1b", "1c", "1d", "1e", "2a", "2b"):
+        assert f"answer_{part}" in words
+        assert f"✗ {part} — 0/" in words  # its check cell ran in the build: no answer yet
+    assert "Grading a class" in page(html, "book/assignments/grading")
+
+
 # --- In a real browser -------------------------------------------------------------------------
 # Headless Chromium (Debian's `chromium`; .ci/run installs it) driven by playwright, on the
 # built book served from 127.0.0.1 with every other request refused: what a reader sees offline.
@@ -285,6 +295,7 @@ def test_four_bar_page_in_a_browser_widgets_render_animation_plays_no_errors(
 @pytest.mark.parametrize("name", [
     "index.html", "book/statement.html", "book/notation.html", "book/approach1.html",
     "book/equivalence_ab.html", "book/simulation.html", "book/fourbar_newton_euler.html",
+    "book/assignments/homework.html", "book/assignments/grading.html",
 ])
 def test_pages_load_offline_without_console_errors(browser, served, name):
     visit = Visit(browser, served, name)

@@ -99,6 +99,17 @@ GARBAGE = [None, "", "x", b"bytes", 0, 1.5, -2, True, float("nan"), [], (), {}, 
            list(range(100)), lambda: 1, sp.Eq(ex1.x1, 1), sp.Ne(ex1.x1, 1)]
 
 
+def verdicts(printed: str) -> list[str]:
+    """check()'s output, one string per verdict (continuation lines are indented)."""
+    out = []
+    for line in printed.splitlines():
+        if line.startswith("  ") and out:
+            out[-1] += " " + line.strip()
+        else:
+            out.append(line)
+    return out
+
+
 @pytest.mark.parametrize("part", [*checks.PARTS, "3z", None, 7])
 def test_grade_and_check_never_raise(part, capsys):
     for answer in GARBAGE:
@@ -107,16 +118,18 @@ def test_grade_and_check_never_raise(part, capsys):
         assert result.points == 0
         assert result.feedback
         checks.check(part, answer)
-        lines = capsys.readouterr().out.splitlines()
-        assert len(lines) == 1 and lines[0][0] in "✗?", lines
+        out = verdicts(capsys.readouterr().out)
+        assert len(out) == 1 and out[0][0] in "✗?", out
 
 
-def test_check_prints_one_line_with_mark_points_and_feedback(capsys):
+def test_check_prints_each_verdict_wrapped_with_mark_points_and_feedback(capsys):
     case = CASES["1a: reference form: three Eq, as derived"]
     checks.check("1a", answer_of(case))
     checks.check("1a", None)
     checks.check("2b", answer_of(CASES["2b: F_A as the force of link 2 on link 1"]))
-    out = capsys.readouterr().out.splitlines()
+    printed = capsys.readouterr().out
+    assert max(len(line) for line in printed.splitlines()) <= checks.WIDTH
+    out = verdicts(printed)
     assert out[0].startswith("✓ 1a — 10/10 points. Correct")
     assert out[1].startswith("✗ 1a — 0/10 points. answer_1a is None")
     assert out[2].startswith("✗ 2b — 17/20 points.")

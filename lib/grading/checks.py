@@ -25,6 +25,7 @@ from __future__ import annotations
 import functools
 import json
 import signal
+import textwrap
 import threading
 import time
 import unicodedata
@@ -46,6 +47,7 @@ from lib.symbols import ex1, fourbar
 __all__ = [
     "PARTS",
     "TIME_LIMIT",
+    "WIDTH",
     "Result",
     "TimeLimit",
     "check",
@@ -57,6 +59,8 @@ __all__ = [
 #: The parts, in the homework's order.
 PARTS = tuple(p.key for p in homework.PARTS)
 #: Seconds of work one :func:`grade` call may take; then the verdict is "undecided".
+#: Characters per line of check()'s output: a notebook cell's width, so it does not scroll.
+WIDTH = 92
 TIME_LIMIT = 10.0
 #: Seconds for the symbolic confirmation of one identity of 1d or 1e.
 CONFIRM_TIME = 0.3
@@ -249,9 +253,11 @@ def _fingerprints_readable() -> bool:
 
 
 def check(part: str, answer) -> None:
-    """Print the verdict on ``answer``: ✓/✗/? with the points and feedback (a check cell)."""
+    """Print the verdict on ``answer``: ✓/✗/? with the points and feedback (a check cell),
+    wrapped to the width of a notebook cell (continuation lines indented)."""
     try:
-        print(grade(part, answer).line())
+        print(textwrap.fill(grade(part, answer).line(), width=WIDTH, subsequent_indent="  ",
+                            break_long_words=False, break_on_hyphens=False))
     except BaseException as error:
         if isinstance(error, KeyboardInterrupt):
             raise
