@@ -929,8 +929,10 @@ def _grade_motion(part: str, answer, fp) -> Result:
     tol = fp["tolerance"]
     comparison = _compare(motion.values, reference, tol)
     n = len(reference["x1_ddot"])
-    labels = _labels(EX1, [k for k in ("x1_ddot", "y1_ddot", "theta_ddot")
-                           if k in motion.values])
+    # name the accelerations of the part's own coordinates (all five are compared)
+    own = ("x1_ddot", "y1_ddot", "x2_ddot", "y2_ddot") if part == "1b" else \
+        ("x1_ddot", "y1_ddot", "theta_ddot")
+    labels = _labels(EX1, [k for k in own if k in motion.values])
     max_points = homework.part(part).points
     if all(state == "right" for state, _ in comparison.values()):
         feedback = [f"Correct: your equations give the right {labels} at all {n} test points."]
