@@ -32,7 +32,7 @@ from dataclasses import dataclass
 import sympy as sp
 from sympy.physics.mechanics import dynamicsymbols
 
-__all__ = ["Entry", "ex1", "fourbar", "plain_name", "t", "to_plain"]
+__all__ = ["DERIVATIVE_SUFFIX", "Entry", "ex1", "fourbar", "plain_name", "t", "to_plain"]
 
 #: Time: the symbol ``dynamicsymbols`` functions depend on.
 t = dynamicsymbols._t
@@ -148,6 +148,10 @@ del _i, _link, _pin, _what, _axis
 
 
 # --------------------------------------------------------------------------- plain symbols
+#: The suffix of the plain name of a coordinate's derivative of each order (see plain_name).
+DERIVATIVE_SUFFIX = {0: "", 1: "_dot", 2: "_ddot"}
+
+
 def plain_name(coordinate: sp.Basic, order: int = 0) -> str:
     """Name of the plain symbol standing for a coordinate's derivative of a given order.
 
@@ -159,7 +163,7 @@ def plain_name(coordinate: sp.Basic, order: int = 0) -> str:
     base = coordinate.func.__name__
     if base == "lambda":
         base = "lam"
-    return base + {0: "", 1: "_dot", 2: "_ddot"}[order]
+    return base + DERIVATIVE_SUFFIX[order]
 
 
 def to_plain(expr, coordinates):

@@ -42,7 +42,7 @@ from sympy.polys.fields import sfield
 
 import lib
 from lib import homework
-from lib.symbols import ex1, fourbar
+from lib.symbols import DERIVATIVE_SUFFIX, ex1, fourbar
 
 __all__ = [
     "PARTS",
@@ -267,7 +267,6 @@ def check(part: str, answer) -> None:
 
 # =========================================================================== the variables
 _DOT = {1: "\u0307", 2: "\u0308"}
-_SUFFIX = {0: "", 1: "_dot", 2: "_ddot"}
 _GREEK = {"theta": "θ", "lam": "λ", "phi": "φ", "psi": "ψ", "tau": "τ"}
 
 
@@ -295,14 +294,14 @@ class _Exercise:
                 self.functions[entry.symbol.func.__name__] = (entry.name, functions[entry.name])
         for key, top in self.functions.values():
             for order in range(top + 1):
-                self.label[key + _SUFFIX[order]] = _dotted(_GREEK.get(key, key), order)
+                self.label[key + DERIVATIVE_SUFFIX[order]] = _dotted(_GREEK.get(key, key), order)
         self.keys = tuple(self.label)
         self.symbol = {k: sp.Dummy(k, real=True) for k in self.keys}
         self.key_of = {s: k for k, s in self.symbol.items()}
 
     def placeholder(self, function_name, order):
         key, top = self.functions[function_name]
-        return self.symbol[key + _SUFFIX[order]] if order <= top else None
+        return self.symbol[key + DERIVATIVE_SUFFIX[order]] if order <= top else None
 
 
 EX1 = _Exercise(ex1, ("m1", "m2", "h", "g", "f1x", "f1y", "f2x", "f2y"),
