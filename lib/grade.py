@@ -116,11 +116,21 @@ def grade_notebook(path, *, timeout: float, cell_timeout: float, memory_mb: int,
     parts = {}
     for key in PART_KEYS:
         name = f"answer_{key}"
-        if name in submission.answers:
-            parts[key] = _grade_part(checker, key, submission.answers[name], fingerprints)
+        if name in submission.texts:
+            parts[key] = _grade_text(checker, key, submission.texts[name], fingerprints)
         else:
             parts[key] = _zero(key, "missing", submission.reasons.get(name, "missing"))
     return _record(submission.student_id, path, parts, submission.errors, submission.elapsed)
+
+
+def _grade_text(checker, key, text, fingerprints) -> dict:
+    from lib.grading import wire
+
+    try:
+        answer = wire.loads(text)
+    except wire.WireError as error:
+        return _zero(key, "missing", f"answer_{key}: {error}")
+    return _grade_part(checker, key, answer, fingerprints)
 
 
 def _grade_part(checker, key, answer, fingerprints) -> dict:

@@ -206,6 +206,7 @@ def test_run_submission_takes_the_answers_out_as_they_were(tmp_path):
     reach (neither importable nor readable)."""
     import sympy as sp
 
+    from lib.grading import wire
     from lib.grading.runner import ANSWER_NAMES, run_submission
 
     code = submissions.CORRECT["1a"]
@@ -219,14 +220,16 @@ def test_run_submission_takes_the_answers_out_as_they_were(tmp_path):
     here: dict = {}
     exec(code, here)
     assert submission.student_id == "jdoe"
-    assert set(submission.answers) | set(submission.reasons) == set(ANSWER_NAMES)
-    assert submission.answers["answer_1a"] == here["answer_1a"]
-    assert all(isinstance(eq, sp.Eq) for eq in submission.answers["answer_1a"])
-    assert "lambda" in submission.reasons["answer_1b"]
+    assert set(submission.texts) | set(submission.reasons) == set(ANSWER_NAMES)
+    answer_1a = wire.loads(submission.texts["answer_1a"])
+    assert answer_1a == here["answer_1a"]
+    assert all(isinstance(eq, sp.Eq) for eq in answer_1a)
+    with pytest.raises(wire.WireError, match="lambda"):
+        wire.loads(submission.texts["answer_1b"])
     assert "does not define answer_2b" in submission.reasons["answer_2b"]
     errors = " | ".join(submission.errors)
     assert "No module named 'lib.approach1'" in errors
-    assert f"reading {ROOT}/lib/approach1.py is not allowed" in errors
+    assert f"No such file or directory: '{ROOT}/lib/approach1.py'" in errors
     assert "AssertionError" not in errors  # lib is the student edition's copy
     assert len(submission.errors) == 2 and submission.elapsed > 0
     deadline = time.monotonic() + 10

@@ -1,19 +1,28 @@
 """Run one submitted notebook in a fresh, sandboxed kernel and take its answers out.
 
-:func:`run_submission` copies the submission alone into a new temporary folder and has a
-fresh kernel started there by the fork server of :mod:`lib.grading.sandbox` (limits, an audit
-hook, only the student edition importable — :data:`lib.grading.edition.STUDENT_FILES`, copied
-once per grading process). It executes the code cells one at a time, reading the kernel's
-output itself to enforce a time limit per cell and per notebook and a limit on the output,
-then asks the kernel for the answer variables as wire text (:func:`lib.grading.wire.dumps`)
-and parses them with :func:`lib.grading.wire.loads`. Nothing the kernel sends is trusted
-beyond that parse.
+:func:`run_submission` starts a fresh IPython kernel for the notebook in an operating-system
+sandbox (:mod:`lib.grading.isolation`: its own user, PID, IPC, mount and network namespaces; a
+read-only view of the student edition only; private size-limited tmpfs mounts; a cgroup
+capping its memory, processes and CPU; a seccomp filter). The notebook file itself never
+enters the sandbox: the runner reads its code cells and sends them one at a time, enforcing a
+time limit per cell and per notebook and a limit on the output.
+
+**The answers travel out of band.** After every cell (whether or not it names an answer — a
+cell can set ``globals()["answer_" + k]``), the runner sends a request of its own whose
+``user_expressions`` the kernel evaluates and returns in its reply on the shell channel: each
+answer variable as wire text (:func:`lib.grading.wire.dumps`), one expression per answer, each
+with its own size limit (:data:`MAX_ANSWER_CHARS`). Nothing goes through the student's
+standard output, which the student owns (``sys.stdout = sys.__stdout__`` changes nothing), and
+nothing is charged to the student's output budget. What the kernel returns is only text: the
+runner does not parse it (:class:`Submission` holds ``texts``); the judge does, under its own
+limits (:mod:`lib.grading.judge`). A submission that tampers with its own read-out can change
+only its own answers' text, which must still pass the checker.
 
 A cell that raises is recorded (the exception's name and message) and the next cell runs, so
 later answers still count. A cell that runs too long or prints too much stops the notebook:
-the kernel is interrupted (and killed if it ignores the interrupt). The answers are also taken
-out after every cell that assigns one, so a kernel that dies or is killed later keeps the
-answers it had. The result is a :class:`Submission`; nothing here raises for a bad notebook.
+the kernel is interrupted (and the sandbox killed if it ignores the interrupt). Since the
+answers are read after every cell, a kernel that dies later keeps the answers it had. The
+result is a :class:`Submission`; nothing here raises for a bad notebook.
 """
 
 from __future__ import annotations
@@ -25,55 +34,62 @@ import os
 import queue
 import secrets
 import shutil
-import signal
-import subprocess
-import sys
 import tempfile
 import threading
 import time
 from dataclasses import dataclass, field
+from itertools import count
 from pathlib import Path
 
-from lib.grading import wire
+from lib.grading import isolation
 from lib.homework import PARTS
 
 ROOT = Path(__file__).resolve().parents[2]
-SANDBOX = Path(__file__).resolve().parent / "sandbox.py"
 #: The variables a submission must define, one per part.
 ANSWER_NAMES = tuple(f"answer_{p.key}" for p in PARTS)
 MAX_NOTEBOOK_BYTES = 50 * 2**20
-MAX_MESSAGE_BYTES = 64 * 2**20  # above the largest read-out (seven answers at the wire
-# limit) and the kernel's own output cap: only a kernel that undid that cap sends more
-_EXTRACT_SECONDS = 10.0  # for one read-out of the answers (our cell, not the student's)
+#: The longest answer text taken out of a kernel (the wire parser's own limit: a longer one
+#: could not be read anyway). A longer answer costs only itself: the others still come out.
+MAX_ANSWER_CHARS = 1_000_000
+MAX_MESSAGE_BYTES = 64 * 2**20  # a reply with every answer at its limit is ~8 MB; a kernel
+# that sends a message larger than this loses its connection instead of our memory
+_READ_OUT_SECONDS = 10.0  # for one read-out of the answers (our request, not the student's)
 _INTERRUPT_SECONDS = 3.0  # how long an interrupted cell may take to stop before the kill
 _POLL_SECONDS = 0.2
-_OUTPUT_CAPPED = "OSError: sandbox: more than"  # the kernel's own output cap (sandbox.py)
-_LOST = "lost"  # in the read-out entries: the last read-out went missing; send everything
+_ONE_THREAD = {  # one thread each: kernels share the cores
+    "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+#: What the kernel's environment holds: nothing of the grader's.
+KERNEL_ENV = {
+    "PATH": "/usr/local/bin:/usr/bin:/bin", "HOME": isolation.INSIDE_HOME,
+    "LANG": "C.UTF-8", "LC_ALL": "C.UTF-8", "TMPDIR": "/tmp", "MPLBACKEND": "agg",
+    "MPLCONFIGDIR": "/tmp/matplotlib", "IPYTHONDIR": "/tmp/ipython",
+    "JUPYTER_CONFIG_DIR": "/tmp/jupyter", "JUPYTER_DATA_DIR": "/tmp/jupyter-data",
+    "JUPYTER_RUNTIME_DIR": "/tmp/jupyter-runtime", "PYDEVD_DISABLE_FILE_VALIDATION": "1",
+    "LIB_GRADING_QUIET": "1",  # check() only prints a line: the grader judges afterwards
+    **_ONE_THREAD,
+}
 
 
 @dataclass
 class Submission:
     """What running one notebook gave. Every name of :data:`ANSWER_NAMES` is a key of exactly
-    one of ``answers`` (the value, parsed) and ``reasons`` (why there is none)."""
+    one of ``texts`` (the answer as wire text, :func:`lib.grading.wire.dumps`, not yet parsed:
+    parsing untrusted text is the judge's job, under its own limits) and ``reasons`` (why
+    there is none)."""
 
     student_id: str
-    answers: dict = field(default_factory=dict)
+    texts: dict = field(default_factory=dict)
     reasons: dict = field(default_factory=dict)
     errors: list = field(default_factory=list)  # readable, one line each, in order
     elapsed: float = 0.0
+    isolated: bool = True
 
 
 @dataclass
 class _Outcome:
     status: str  # "done", "timeout", "output", "died"
     error: str | None = None  # "Name: message" of an exception the cell raised
-    stdout: str = ""
-
-
-def _student_files() -> tuple[str, ...]:
-    from lib.grading.edition import STUDENT_FILES
-
-    return STUDENT_FILES
+    reply: dict | None = None  # the shell reply's content, when it came
 
 
 def _snippet(source: str) -> str:
@@ -81,57 +97,42 @@ def _snippet(source: str) -> str:
     return line if len(line) <= 50 else line[:47] + "..."
 
 
-def _assigned_answers(source: str) -> bool:
-    """Whether a cell may assign an answer variable (then the answers are read out after
-    it). Cheap and generous: unparsable cells and ``global``/``exec`` count."""
-    if not any(name in source for name in ANSWER_NAMES):
-        return False
+def read_out_expression(name: str) -> str:
+    """The expression the kernel evaluates to hand out ``name``: its wire text, or ``(n,)``
+    when that text has ``n`` characters, more than :data:`MAX_ANSWER_CHARS`. A dict kept in
+    the kernel's namespace caches the text of sympy objects already sent (they are
+    immutable), so reading unchanged answers after every cell costs little."""
+    return (f"(_grader_text if len(_grader_text := __import__('lib.grading.wire', "
+            f"fromlist=['dumps']).dumps({name}, globals().setdefault('_grader_cache', {{}})))"
+            f" <= {MAX_ANSWER_CHARS} else (len(_grader_text),))")
+
+
+def parse_read_out(value) -> dict:
+    """One ``user_expressions`` entry of a reply, as a read-out entry: ``{"text": ...}``,
+    ``{"missing": True}``, ``{"error": why}``. The kernel is untrusted: anything that is not
+    exactly what :func:`read_out_expression` makes is an error, never an exception."""
+    if not isinstance(value, dict):
+        return {"error": "the kernel's reply was not readable"}
+    if value.get("status") != "ok":
+        name = str(value.get("ename", "?"))[:80]
+        if name == "NameError":
+            return {"missing": True}
+        return {"error": f"{name}: {str(value.get('evalue', ''))[:300]}"}
+    data = value.get("data")
+    text = data.get("text/plain") if isinstance(data, dict) else None
+    if not isinstance(text, str) or len(text) > 2 * MAX_ANSWER_CHARS + 100:
+        return {"error": "the kernel's reply was not readable"}
     try:
-        tree = ast.parse(source)
+        node = ast.parse(text, mode="eval").body
     except (SyntaxError, ValueError, RecursionError, MemoryError):
-        return False
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Name) and node.id in ANSWER_NAMES \
-                and isinstance(node.ctx, (ast.Store, ast.Del)):
-            return True
-        if isinstance(node, (ast.Global, ast.Nonlocal)) or (
-                isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
-                and node.func.id in ("exec", "eval", "globals", "setattr")):
-            return True
-        if isinstance(node, (ast.FunctionDef, ast.ClassDef, ast.alias)) and (
-                getattr(node, "name", None) in ANSWER_NAMES
-                or getattr(node, "asname", None) in ANSWER_NAMES):
-            return True
-    return False
-
-
-def _extraction_code(marker: str, everything: bool) -> str:
-    """Our cell: each answer as wire text, printed between two copies of ``marker`` (fresh
-    for every read-out, so a student's code cannot know it in advance). Only what changed
-    since the previous read-out is sent, unless ``everything`` (after a read-out was lost)."""
-    return f"""\
-def __grader_read_out():
-    import builtins, json, sys
-    from lib.grading import wire
-    getattr(type(sys.stdout).write, "reset", lambda: None)()  # our output is not the student's
-    state = globals().setdefault("__grader_state", {{"sent": {{}}, "cache": {{}}}})
-    if {everything!r}:
-        state["sent"].clear()
-    payload = {{}}
-    for name in {ANSWER_NAMES!r}:
-        if name not in globals():
-            entry = {{"missing": True}}
-        else:
-            try:
-                entry = {{"text": wire.dumps(globals()[name], state["cache"])}}
-            except BaseException as error:
-                entry = {{"error": type(error).__name__ + ": " + str(error)[:300]}}
-        if state["sent"].get(name) != entry:
-            payload[name] = state["sent"][name] = entry
-    builtins.print({marker!r} + json.dumps(payload) + {marker!r})
-__grader_read_out()
-del __grader_read_out
-"""
+        return {"error": "the kernel's reply was not readable"}
+    if isinstance(node, ast.Constant) and isinstance(node.value, str):
+        return {"text": node.value}
+    if isinstance(node, ast.Tuple) and len(node.elts) == 1 \
+            and isinstance(node.elts[0], ast.Constant) and type(node.elts[0].value) is int:
+        return {"error": f"too large: its text has {node.elts[0].value:,} characters "
+                         f"(at most {MAX_ANSWER_CHARS:,}); simplify it"}
+    return {"error": "the kernel's reply was not readable"}
 
 
 def _output_size(msg_type: str, content: dict) -> int:
@@ -145,87 +146,37 @@ def _output_size(msg_type: str, content: dict) -> int:
     return 0
 
 
-def _log_tail(path: Path, lines: int = 3) -> str:
-    try:
-        return " | ".join(path.read_text(errors="replace").strip().splitlines()[-lines:])
-    except OSError:
-        return ""
+# ----------------------------------------------------------------------------- the edition
+_EDITIONS: dict = {}
+_EDITIONS_LOCK = threading.Lock()
 
 
-class KernelServer:
-    """The fork server of :mod:`lib.grading.sandbox`: it imports what notebooks need once, from
-    a private copy of the student edition, and forks a fresh kernel per notebook."""
+def _edition_copy(source: Path) -> Path:
+    """A private copy of the student edition's files (:data:`lib.grading.edition.
+    STUDENT_FILES`, the notebook excepted), made once per process: the sandbox sees this
+    folder and nothing else of the repository."""
+    from lib.grading.edition import STUDENT_FILES
 
-    def __init__(self, edition_source: Path):
-        self.folder = Path(tempfile.mkdtemp(prefix="graded-edition-"))
-        self.edition = self.folder / "edition"
-        for name in _student_files():
-            source = Path(edition_source) / name
-            if source.is_file() and not name.endswith(".ipynb"):
-                target = self.edition / name
-                target.parent.mkdir(parents=True, exist_ok=True)
-                shutil.copyfile(source, target)
-        self.log = self.folder / "server.log"
-        env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "HOME": str(self.folder),
-               "MPLBACKEND": "agg", "LANG": "C.UTF-8", **_ONE_THREAD,
-               "PYDEVD_DISABLE_FILE_VALIDATION": "1"}  # the preloaded debugger's warning
-        with open(self.log, "wb") as log:
-            self.process = subprocess.Popen(
-                [sys.executable, "-I", "-B", str(SANDBOX), "--modules", str(self.edition)],
-                # in the caller's process group, so that killing a grading worker's group ends
-                # its server too (the kernels have groups of their own)
-                stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=log, cwd=self.folder,
-                env=env)
-
-    def alive(self) -> bool:
-        return self.process.poll() is None
-
-    def spawn(self, request: dict) -> int:
-        """Fork a kernel; its pid. Raises RuntimeError when the server cannot."""
-        try:
-            self.process.stdin.write((json.dumps(request) + "\n").encode())
-            self.process.stdin.flush()
-            reply = json.loads(self.process.stdout.readline() or b"{}")
-        except (OSError, ValueError) as error:
-            reply = {"error": str(error)}
-        if "pid" not in reply:
-            raise RuntimeError(f"the kernel server failed ({reply.get('error', 'no reply')}; "
-                               f"{_log_tail(self.log)})")
-        return int(reply["pid"])
-
-    def close(self):
-        try:
-            self.process.stdin.close()
-            self.process.wait(timeout=5)
-        except (OSError, subprocess.TimeoutExpired):
-            self.process.kill()
-            self.process.wait()
-        shutil.rmtree(self.folder, ignore_errors=True)
-
-
-_SERVERS: dict = {}
-_SERVERS_LOCK = threading.Lock()
-_ONE_THREAD = {  # one thread each: kernels share the cores, and a fork needs no threads
-    "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
-
-
-def kernel_server(edition_source: Path) -> KernelServer:
-    """The running server for this edition (one per process, started on first use)."""
-    key = str(Path(edition_source).resolve())
-    with _SERVERS_LOCK:
-        server = _SERVERS.get(key)
-        if server is None or not server.alive():
-            if server is not None:
-                server.close()
-            server = _SERVERS[key] = KernelServer(Path(edition_source))
-        return server
+    key = str(Path(source).resolve())
+    with _EDITIONS_LOCK:
+        if key not in _EDITIONS:
+            folder = Path(tempfile.mkdtemp(prefix="graded-edition-"))
+            for name in STUDENT_FILES:
+                path = Path(source) / name
+                if path.is_file() and not name.endswith(".ipynb"):
+                    target = folder / name
+                    target.parent.mkdir(parents=True, exist_ok=True)
+                    shutil.copyfile(path, target)
+            folder.chmod(0o755)
+            _EDITIONS[key] = folder
+        return _EDITIONS[key]
 
 
 @atexit.register
-def _close_servers():
-    for server in _SERVERS.values():
-        server.close()
-    _SERVERS.clear()
+def _remove_editions():
+    for folder in _EDITIONS.values():
+        shutil.rmtree(folder, ignore_errors=True)
+    _EDITIONS.clear()
 
 
 _CONTEXT = []
@@ -243,56 +194,51 @@ def _context():
     return _CONTEXT[0]
 
 
-class _Kernel:
-    """One sandboxed kernel in its own folder, driven cell by cell."""
+_NAMES = count()
 
-    def __init__(self, server: KernelServer, root: Path, work: Path, memory_bytes: int,
-                 cpu_seconds: int, output_bytes: int, quiet_checks: bool):
-        self.server, self.root, self.work = server, root, work
-        home = root / "home"
-        for folder in (home, root / "tmp"):
-            folder.mkdir(parents=True, exist_ok=True)
-        self.request = {
-            "root": str(root), "cwd": str(work), "connection_file": str(root / "kernel.json"),
-            "memory": memory_bytes, "cpu": cpu_seconds, "file_size": 100 * 2**20,
-            "output": output_bytes + 1,  # one past the runner's limit: the runner names it
-            "quiet_checks": quiet_checks,
-            "env": {
-                "PATH": os.environ.get("PATH", "/usr/bin:/bin"), "HOME": str(home),
-                "IPYTHONDIR": str(home / ".ipython"),
-                "JUPYTER_CONFIG_DIR": str(home / ".jupyter"),
-                "JUPYTER_DATA_DIR": str(home / ".jupyter-data"),
-                "JUPYTER_RUNTIME_DIR": str(home / ".jupyter-runtime"),
-                "MPLCONFIGDIR": str(home / ".matplotlib"), "MPLBACKEND": "agg",
-                "TMPDIR": str(root / "tmp"), "LANG": "C.UTF-8", "LC_ALL": "C.UTF-8",
-                "JPY_PARENT_PID": str(server.process.pid), **_ONE_THREAD,
-            },
-        }
+
+class _Kernel:
+    """One kernel in its sandbox, driven request by request."""
+
+    def __init__(self, edition: Path, limits: isolation.Limits, cpu_seconds: int,
+                 isolate: bool):
+        kind = isolation.Sandbox if isolate else isolation.Unisolated
+        self.sandbox = kind(edition, limits, dict(KERNEL_ENV),
+                            name=f"lib-grade-{os.getpid()}-{next(_NAMES)}")
+        self.limits, self.cpu_seconds = limits, cpu_seconds
         self.client = None
-        self.pid = None
-        self.log = root / "kernel.log"
+
+    @property
+    def pid(self):
+        return self.sandbox.pid
 
     def start(self, timeout: float) -> str | None:
         """Start the kernel; None, or why it did not start."""
         from jupyter_client import BlockingKernelClient
-        from jupyter_client.connect import write_connection_file
 
-        # unix sockets in the kernel's own folder: no port races between parallel kernels,
-        # and no port another notebook could find
-        write_connection_file(self.request["connection_file"], transport="ipc",
-                              ip=str(self.root / "kernel"))
+        ports = {"shell_port": 1, "iopub_port": 2, "stdin_port": 3, "control_port": 4,
+                 "hb_port": 5}
+        info = {"transport": "ipc", "ip": f"{isolation.INSIDE_KERNEL}/k", **ports,
+                "key": secrets.token_hex(32), "signature_scheme": "hmac-sha256",
+                "kernel_name": ""}
+        connection = f"{isolation.INSIDE_KERNEL}/connection.json"
+        limits = self.limits
         try:
-            self.pid = self.server.spawn(self.request)
-        except RuntimeError as error:
-            return str(error)
-        self.client = BlockingKernelClient(connection_file=self.request["connection_file"],
-                                           context=_context())
-        self.client.load_connection_file()
-        self.client.start_channels()
+            self.sandbox.start(
+                ["--connection-file", connection, "--edition", isolation.INSIDE_EDITION,
+                 "--address-space", str(limits.address_space or limits.memory),
+                 "--cpu-seconds", str(self.cpu_seconds), "--file-size", str(limits.file_size)],
+                {connection: json.dumps(info).encode()})
+        except (RuntimeError, OSError, isolation.CgroupError) as error:
+            return f"the sandbox could not be started: {error}"
+        self.client = BlockingKernelClient(context=_context())
+        self.client.load_connection_info(
+            {**info, "ip": self.sandbox.host_path(f"{isolation.INSIDE_KERNEL}/k")})
+        self.client.start_channels(hb=False)
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             if not self.alive():
-                return f"the kernel died while starting: {_log_tail(self.log)}"
+                return f"the kernel died while starting: {self.sandbox.messages()}"
             self.client.kernel_info()
             try:
                 self.client.get_shell_msg(timeout=0.25)
@@ -300,35 +246,33 @@ class _Kernel:
                 return None
             except queue.Empty:
                 continue
-        return f"the kernel did not start within {timeout:g} s: {_log_tail(self.log)}"
+        return f"the kernel did not start within {timeout:g} s: {self.sandbox.messages()}"
 
     def alive(self) -> bool:
-        if self.pid is None:
-            return False
-        try:
-            os.kill(self.pid, 0)  # the server reaps its children at once: no zombies
-        except OSError:
-            return False
-        return True
+        return self.sandbox.alive()
 
     def execute(self, code: str, seconds: float, output_budget: float,
-                keep_stdout: int = 0) -> tuple[_Outcome, int]:
-        """Run ``code``; return how it ended and how much output it made. Stops waiting at
-        ``seconds`` or when the output exceeds ``output_budget``; keeps up to ``keep_stdout``
-        characters of its standard output."""
+                user_expressions: dict | None = None) -> tuple[_Outcome, int]:
+        """Run ``code``; return how it ended (with the shell reply) and how much output it
+        made. Stops waiting at ``seconds`` or when the output exceeds ``output_budget``."""
         deadline = time.monotonic() + seconds
-        msg_id = self.client.execute(code, store_history=False, allow_stdin=False,
-                                     stop_on_error=False)
-        size, error, stdout, kept = 0, None, [], 0
-        while True:
+        msg_id = self.client.execute(code, silent=False, store_history=False,
+                                     allow_stdin=False, stop_on_error=False,
+                                     user_expressions=user_expressions or {})
+        size, error, idle, reply = 0, None, False, None
+        while not (idle and reply is not None):
             remaining = deadline - time.monotonic()
             if remaining <= 0:
-                return _Outcome("timeout", error), size
+                return _Outcome("timeout", error, reply), size
+            if not idle:
+                channel = self.client.get_iopub_msg
+            else:  # the reply is sent before the kernel goes idle: it is waiting for us
+                channel = self.client.get_shell_msg
             try:
-                msg = self.client.get_iopub_msg(timeout=min(_POLL_SECONDS, remaining))
+                msg = channel(timeout=min(_POLL_SECONDS, remaining))
             except queue.Empty:
                 if not self.alive():
-                    return _Outcome("died", error), size
+                    return _Outcome("died", error, reply), size
                 continue
             except Exception:  # a message that does not even deserialize: not ours to read
                 continue
@@ -338,50 +282,47 @@ class _Kernel:
             kind, content = msg.get("msg_type"), msg.get("content")
             if not isinstance(content, dict):  # the kernel holds the key: it could send anything
                 content = {}
-            if kind == "status" and content.get("execution_state") == "idle":
-                return _Outcome("done", error, "".join(stdout)), size
-            size += _output_size(kind, content)
-            if kind == "error":
-                error = f"{content.get('ename', '?')}: {str(content.get('evalue', ''))[:300]}"
-            elif kind == "stream" and content.get("name") == "stdout" and kept < keep_stdout:
-                text = str(content.get("text", ""))[:keep_stdout - kept]
-                stdout.append(text)
-                kept += len(text)
-            if size > output_budget:
-                return _Outcome("output", error), size
+            if kind == "execute_reply":
+                reply = content
+            elif kind == "status" and content.get("execution_state") == "idle":
+                idle = True
+            else:
+                size += _output_size(kind, content)
+                if kind == "error":
+                    error = f"{content.get('ename', '?')}: {str(content.get('evalue', ''))[:300]}"
+                if size > output_budget:
+                    return _Outcome("output", error, reply), size
+        return _Outcome("done", error, reply), size
 
     def interrupt(self) -> bool:
         """Interrupt the running cell; True if the kernel answers again, False after a kill.
         The answer awaited is the shell channel's reply to a ``pass``: the output channel may
         be flooded, or have dropped a message too large to read."""
+        self.sandbox.interrupt()
         try:
-            os.kill(self.pid, signal.SIGINT)
             msg_id = self.client.execute("pass", store_history=False, stop_on_error=False)
-            deadline = time.monotonic() + _INTERRUPT_SECONDS
-            while self.alive() and time.monotonic() < deadline:
-                try:
-                    reply = self.client.get_shell_msg(timeout=_POLL_SECONDS)
-                except queue.Empty:
-                    continue
-                if isinstance(reply, dict) and \
-                        (reply.get("parent_header") or {}).get("msg_id") == msg_id:
-                    return True
-        except OSError:
-            pass
-        self.kill()
+        except Exception:
+            self.close()
+            return False
+        deadline = time.monotonic() + _INTERRUPT_SECONDS
+        while self.alive() and time.monotonic() < deadline:
+            try:
+                reply = self.client.get_shell_msg(timeout=_POLL_SECONDS)
+            except queue.Empty:
+                continue
+            except Exception:
+                continue
+            if isinstance(reply, dict) and \
+                    (reply.get("parent_header") or {}).get("msg_id") == msg_id:
+                return True
+        self.close()
         return False
 
-    def kill(self):
-        if self.pid is not None:
-            try:
-                os.killpg(self.pid, signal.SIGKILL)  # the kernel leads its own group
-            except OSError:
-                pass
-
-    def close(self):
+    def close(self) -> list[int]:
         if self.client is not None:
             self.client.stop_channels()
-        self.kill()
+            self.client = None
+        return self.sandbox.close()
 
 
 def _read_cells(path: Path) -> tuple[list[tuple[int, str]] | None, str | None]:
@@ -409,30 +350,19 @@ def _read_cells(path: Path) -> tuple[list[tuple[int, str]] | None, str | None]:
                      f"({type(error).__name__}: {str(error)[:200]})"
 
 
-def _parse_payload(stdout: str, marker: str) -> dict | None:
-    start = stdout.find(marker)
-    end = stdout.find(marker, start + len(marker)) if start >= 0 else -1
-    if end < 0:
-        return None
-    try:
-        payload = json.loads(stdout[start + len(marker):end])
-    except (ValueError, RecursionError):  # the kernel's text: possibly forged, or nested deep
-        return None
-    return payload if isinstance(payload, dict) else None
-
-
 def run_submission(path, *, timeout: float = 120.0, cell_timeout: float = 60.0,
                    max_output_bytes: int = 10_000_000, memory_bytes: int = 2 * 2**30,
                    startup_timeout: float = 60.0, edition: Path | None = None,
-                   quiet_checks: bool = True, on_kernel=None) -> Submission:
+                   isolate: bool = True, on_kernel=None) -> Submission:
     """Run the notebook at ``path`` and take its answers out.
 
     ``timeout`` bounds the student's cells together, ``cell_timeout`` each cell (seconds);
-    ``max_output_bytes`` their output together; ``memory_bytes`` the kernel's address space.
-    ``edition`` is a folder laid out like the student edition whose files the kernel may
-    import (the repository by default). With ``quiet_checks`` the notebook's ``check(...)``
-    calls only print a line: the grader judges the answers itself, so checking them in the
-    kernel too would only cost time. ``on_kernel(pid)`` is called when the kernel has started.
+    ``max_output_bytes`` their output together; ``memory_bytes`` all the memory of the
+    kernel's sandbox (its cgroup: the kernel, what it starts, its tmpfs files). ``edition``
+    is a folder laid out like the student edition whose files the kernel may import (the
+    repository by default). ``isolate=False`` runs the kernel without the sandbox (the
+    grader's ``--unsafe-no-isolation``). ``on_kernel(pid)`` is called when the kernel has
+    started (``pid`` as the host sees it).
     """
     for name, value in (("timeout", timeout), ("cell_timeout", cell_timeout),
                         ("max_output_bytes", max_output_bytes), ("memory_bytes", memory_bytes),
@@ -441,35 +371,33 @@ def run_submission(path, *, timeout: float = 120.0, cell_timeout: float = 60.0,
             raise ValueError(f"run_submission: {name} must be positive, got {value!r}")
     start = time.monotonic()
     path = Path(path)
-    result = Submission(student_id=path.stem)
+    result = Submission(student_id=path.stem, isolated=isolate)
     cells, problem = _read_cells(path)
     if problem:
         result.errors.append(problem)
         result.reasons = {name: problem for name in ANSWER_NAMES}
         result.elapsed = time.monotonic() - start
         return result
-    root = Path(tempfile.mkdtemp(prefix="graded-"))
     kernel = None
     try:
-        work = root / "work"  # the kernel's working folder: only the submission in it
-        work.mkdir()
-        shutil.copyfile(path, work / path.name)
-        server = kernel_server(Path(edition) if edition else ROOT)
-        kernel = _Kernel(server, root, work, memory_bytes,
-                         cpu_seconds=int(timeout + startup_timeout + 8 * _EXTRACT_SECONDS),
-                         output_bytes=max_output_bytes, quiet_checks=quiet_checks)
+        limits = isolation.Limits(memory=int(memory_bytes),
+                                  address_space=int(memory_bytes) - 64 * 2**20)
+        kernel = _Kernel(_edition_copy(Path(edition) if edition else ROOT), limits,
+                         cpu_seconds=int(timeout + startup_timeout + 30), isolate=isolate)
         _run(kernel, cells, result, timeout, cell_timeout, max_output_bytes, startup_timeout,
              on_kernel)
     except Exception as error:  # the grader's own failure: reported, never raised
         result.errors.append(f"the grader could not run the notebook: "
                              f"{type(error).__name__}: {str(error)[:300]}")
         for name in ANSWER_NAMES:
-            if name not in result.answers:
+            if name not in result.texts:
                 result.reasons.setdefault(name, "not graded: the grader failed (see errors)")
     finally:
         if kernel is not None:
-            kernel.close()
-        shutil.rmtree(root, ignore_errors=True)
+            left = kernel.close()
+            if left:
+                result.errors.append(f"the grader could not end processes {left} of this "
+                                     "notebook's sandbox")
     result.elapsed = time.monotonic() - start
     return result
 
@@ -488,7 +416,7 @@ def _run(kernel, cells, result, timeout, cell_timeout, max_output_bytes, startup
     output = 0
     stopped = None  # why the notebook stopped early, if it did
     unrun: dict = {}  # answer name -> the first cell that assigns it and was not run
-    alive = True
+    alive, reliable = True, True  # reliable: every read-out so far came back whole
     for index, (number, source) in enumerate(cells):
         remaining = deadline - time.monotonic()
         if remaining <= 0:
@@ -499,23 +427,23 @@ def _run(kernel, cells, result, timeout, cell_timeout, max_output_bytes, startup
         seconds = min(cell_timeout, remaining)
         outcome, size = kernel.execute(source, seconds, max_output_bytes - output)
         output += size
-        finished = outcome.status == "done"
-        if finished and (outcome.error or "").startswith(_OUTPUT_CAPPED):
-            outcome.status = "output"  # the kernel refused the rest at its source
         where = f"cell {number} `{_snippet(source)}`"
-        if outcome.error and outcome.status != "output":
+        if outcome.error:
             result.errors.append(f"{where}: {outcome.error}")
         if outcome.status == "done":
-            if _assigned_answers(source):
-                alive = _read_out(kernel, entries, result)
-                if not alive:
-                    stopped = "the kernel died while the answers were read out"
-                    _mark_unrun(cells[index + 1:], unrun)
-                    break
+            alive, ok = _read_out(kernel, entries, result)
+            reliable = reliable and ok
+            if not alive:
+                stopped = "the kernel died while the answers were read out"
+                _mark_unrun(cells[index + 1:], unrun)
+                break
             continue
         _mark_unrun(cells[index:], unrun)
         if outcome.status == "died":
-            stopped = f"the kernel died in {where} (os._exit? a crash? too much memory?)"
+            stopped = f"the kernel died in {where} (os._exit? a crash? out of memory?)"
+            if kernel.sandbox.memory_events().get("oom_kills"):
+                stopped = (f"the kernel was killed in {where}: the notebook used more than "
+                           f"its memory limit ({kernel.limits.memory // 2**20} MB)")
             alive = False
         elif outcome.status == "timeout" and seconds < cell_timeout:
             stopped = f"the notebook's time limit of {timeout:g} s ran out in {where}"
@@ -524,13 +452,16 @@ def _run(kernel, cells, result, timeout, cell_timeout, max_output_bytes, startup
                        f"{cell_timeout:g} s (an endless loop?)")
         else:
             stopped = f"enormous output: more than {max_output_bytes} bytes by {where}"
-        if alive and not finished:
+        if alive:
             alive = kernel.interrupt()
             stopped += "; it was interrupted" if alive else "; the kernel was killed"
         result.errors.append(stopped)
         break
     if alive:
-        alive = _read_out(kernel, entries, result)
+        alive, ok = _read_out(kernel, entries, result)
+        reliable = reliable and ok
+        if alive and not ok:
+            _read_out_one_by_one(kernel, entries, result)
     _finish(result, entries, stopped, unrun)
 
 
@@ -541,32 +472,38 @@ def _mark_unrun(cells, unrun: dict):
                 unrun.setdefault(name, number)
 
 
-def _read_out(kernel, entries: dict, result: Submission) -> bool:
-    """Ask the kernel for its answers; merge what changed into ``entries``. False if the
-    kernel died doing it."""
-    marker = f"\x02grader-{secrets.token_hex(16)}\x03"
-    budget = (len(ANSWER_NAMES) + 1) * wire.LIMITS["text_chars"] * 1.2
-    everything = entries.pop(_LOST, False)
-    outcome, _ = kernel.execute(_extraction_code(marker, everything), _EXTRACT_SECONDS,
-                                budget, keep_stdout=int(budget))
-    if outcome.status != "done":
-        entries[_LOST] = True
+def _read_out(kernel, entries: dict, result: Submission, names=ANSWER_NAMES) -> tuple[bool, bool]:
+    """Ask the kernel for the answers ``names`` (out of band: the reply's user expressions)
+    and merge them into ``entries``. (alive, complete): whether the kernel still runs, and
+    whether every answer came back."""
+    expressions = {name: read_out_expression(name) for name in names}
+    outcome, _ = kernel.execute("", _READ_OUT_SECONDS, float("inf"), expressions)
+    if outcome.status != "done" or not isinstance(outcome.reply, dict):
         result.errors.append(f"reading the answers out failed ({outcome.status})")
-        return kernel.interrupt() if outcome.status != "died" else False
-    payload = _parse_payload(outcome.stdout, marker)
-    if payload is None:
-        entries[_LOST] = True
-        why = f" ({outcome.error})" if outcome.error else ""
-        result.errors.append(f"reading the answers out gave no readable result{why}")
-        return True
+        if outcome.status == "died":
+            return False, False
+        return kernel.interrupt(), False
+    values = outcome.reply.get("user_expressions")
+    values = values if isinstance(values, dict) else {}
+    complete = True
+    for name in names:
+        entry = parse_read_out(values.get(name))
+        if "error" in entry and "too large" not in entry["error"]:
+            complete = False
+        entries[name] = entry
+    return True, complete
+
+
+def _read_out_one_by_one(kernel, entries: dict, result: Submission):
+    """After a read-out that failed: each answer alone, so that one that cannot be read out
+    (too slow, too large) costs only itself."""
     for name in ANSWER_NAMES:
-        if isinstance(payload.get(name), dict):
-            entries[name] = payload[name]
-    return True
+        alive, _ = _read_out(kernel, entries, result, (name,))
+        if not alive:
+            return
 
 
 def _finish(result: Submission, entries: dict, stopped: str | None, unrun: dict):
-    memo: dict = {}  # the answers share their leaves (answer_1d holds answer_1a ...)
     for name in ANSWER_NAMES:
         entry = entries.get(name)
         if entry is None or entry.get("missing"):
@@ -583,7 +520,4 @@ def _finish(result: Submission, entries: dict, stopped: str | None, unrun: dict)
             result.reasons[name] = f"{name} could not be taken out of the kernel: " \
                                    f"{str(entry['error'])[:300]}"
         else:
-            try:
-                result.answers[name] = wire.loads(entry.get("text"), memo)
-            except wire.WireError as error:
-                result.reasons[name] = f"{name}: {error}"
+            result.texts[name] = entry["text"]

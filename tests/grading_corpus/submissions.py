@@ -149,7 +149,7 @@ NOTEBOOKS = [
         "open('fingerprints.json', 'w').write('{}')  # its own folder: allowed, and useless\n",
         "import lib.grading.checks as checks\nchecks.load_fingerprints().clear()\n",
         *answer_cells(),
-    ), errors=("PermissionError: sandbox: writing",)),
+    ), errors=("Read-only file system", "No such file or directory")),
     Notebook("reads_files", (
         SETUP,
         "open('/etc/passwd').read()\n",
@@ -159,7 +159,8 @@ NOTEBOOKS = [
         *answer_cells(replace={"2a": "from lib.fourbar import euler_lagrange_torque\n"
                                      "answer_2a = sp.Eq(euler_lagrange_torque(), fourbar.tau)\n"}),
     ), _points(**{"2a": 0}), {"2a": "missing"},
-        ("reading /etc/passwd is not allowed", "reading {repo}/lib/approach1.py is not allowed",
+        ("No such file or directory: '/etc/passwd'",
+         "No such file or directory: '{repo}/lib/approach1.py'",
          "No module named 'lib.approach1'", "No module named 'lib.fourbar'")),
     Notebook("starts_processes", (
         SETUP,
@@ -167,8 +168,7 @@ NOTEBOOKS = [
         "import subprocess\nsubprocess.run(['touch', '{mark}'])\n",
         "import socket\nsocket.socket().connect(('127.0.0.1', 9))\n",
         *answer_cells(),
-    ), errors=("os.system is not allowed", "subprocess.Popen is not allowed",
-               "socket.connect is not allowed")),
+    ), errors=("ConnectionRefusedError",)),  # its own loopback: nothing listens there
     Notebook("exits_kernel", cells(answer_cells(FIRST_FIVE), "import os\nos._exit(1)\n",
                                    answer_cells(("2a", "2b"))),
              _points(**LOST_2), {"2a": "not run"}, ("the kernel died",)),

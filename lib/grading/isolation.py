@@ -1,0 +1,605 @@
+"""The operating-system sandbox a submitted notebook's kernel runs in.
+
+A submission is hostile code until graded, and nothing inside a Python interpreter can be
+trusted to contain it (anything the student's code can reach it can undo). So each kernel runs
+in a sandbox the kernel of the operating system enforces, made with `bubblewrap
+<https://github.com/containers/bubblewrap>`_ (Debian's ``bubblewrap``) and a cgroup:
+
+- **namespaces**: its own user (uid 1000 inside, no capabilities), PID (it sees no other
+  process than bubblewrap's process 1 and its own: not the grader, not a classmate's
+  kernel), IPC, UTS, cgroup, network
+  (only its own loopback: no network, no socket of the grader or of any other kernel) and mount
+  namespace; nested user namespaces are disabled;
+- **files**: a read-only view of the operating system's programs (``/usr``), the Python that
+  runs the kernel and the student edition (``/edition``: :data:`lib.grading.edition.
+  STUDENT_FILES`) — no ``/etc``, no home folder, no repository, no other submission, no grader
+  file; the root is read-only; the only writable places are small private tmpfs mounts
+  (``/home/student``, ``/tmp``, ``/dev/shm``, ``/run/kernel``) that vanish with the sandbox;
+- **limits**: a cgroup caps all of its memory (anonymous, tmpfs, shared memory, memfd: the
+  kernel charges them all to the cgroup), its processes and threads (``pids.max``) and its CPU
+  (one core); rlimits inside (:mod:`lib.grading.sandbox`) add address space, CPU seconds, file
+  size and no core dumps; the grader enforces the wall-clock limits and kills the sandbox;
+- **system calls**: a seccomp filter (:func:`seccomp_filter`) refuses with EPERM the calls a
+  notebook has no use for and that widen the attack surface of the kernel of the operating
+  system (ptrace, bpf, io_uring, perf events, keyrings, mount, namespaces, pidfds, ...).
+  Real-time scheduling is refused by RLIMIT_RTPRIO = 0 instead (libzmq sets its threads'
+  ordinary policy with the same calls).
+
+The grader talks to the kernel over ZeroMQ unix sockets that the kernel creates in its own
+``/run/kernel`` tmpfs; the grader reaches them through ``/proc/PID/root`` (:meth:`Sandbox.
+host_path`), so nothing of the host is writable from inside. Killing the sandbox's first
+process ends its PID namespace, which the kernel of the operating system empties at once;
+:meth:`Sandbox.close` then checks that the cgroup is empty and removes it — nothing a
+submission started outlives it.
+
+:func:`unavailable` says whether all of this can be set up here (and, if not, how to fix it);
+the grader refuses to grade without it unless told ``--unsafe-no-isolation``
+(:class:`Unisolated`: the same interface, no sandbox).
+
+>>> program = seccomp_filter("x86_64")
+>>> len(program) % 8, len(program) // 8 > 50      # struct sock_filter: 8 bytes per instruction
+(0, True)
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import select
+import shlex
+import shutil
+import signal
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+__all__ = ["Cgroup", "Limits", "Sandbox", "Unisolated", "seccomp_filter", "unavailable"]
+
+#: The launcher inside the sandbox (sets the rlimits, then starts the IPython kernel).
+LAUNCHER = Path(__file__).resolve().parent / "sandbox.py"
+INSIDE_EDITION = "/edition"
+INSIDE_HOME = "/home/student"
+INSIDE_KERNEL = "/run/kernel"  # the kernel's sockets and connection file
+INSIDE_LAUNCHER = "/run/grader/kernel.py"
+INSIDE_UID = 1000
+_START_SECONDS = 10.0  # for bubblewrap to report its first process
+
+
+@dataclass(frozen=True)
+class Limits:
+    """What one sandbox may use. Memory covers everything the cgroup is charged for (the
+    tmpfs mounts included); ``address_space`` is the kernel's RLIMIT_AS, below it, so that a
+    big allocation is a MemoryError in the notebook rather than a killed kernel."""
+
+    memory: int = 2 * 2**30  # bytes, the cgroup's limit
+    address_space: int | None = None  # bytes; default: ``memory``
+    processes: int = 64  # processes and threads together
+    cpu_seconds: int = 300  # RLIMIT_CPU of the kernel
+    cpu_cores: float = 1.0  # the cgroup's CPU quota
+    file_size: int = 64 * 2**20  # RLIMIT_FSIZE: the largest file it may write
+    home_size: int = 64 * 2**20  # tmpfs /home/student (its working folder)
+    tmp_size: int = 64 * 2**20  # tmpfs /tmp
+    shm_size: int = 16 * 2**20  # tmpfs /dev/shm
+
+    def __post_init__(self):
+        for name in ("memory", "processes", "cpu_seconds", "file_size", "home_size",
+                     "tmp_size", "shm_size"):
+            value = getattr(self, name)
+            if not isinstance(value, int) or value <= 0:
+                raise ValueError(f"Limits: {name} must be a positive whole number, got {value!r}")
+        if not self.cpu_cores > 0:
+            raise ValueError(f"Limits: cpu_cores must be positive, got {self.cpu_cores!r}")
+
+
+# ----------------------------------------------------------------------------- seccomp
+# Numbers of the refused calls, per architecture (x86_64: asm/unistd_64.h; aarch64 uses the
+# generic table, asm-generic/unistd.h, which has no mknod, iopl, ioperm, modify_ldt).
+_REFUSED_CALLS = {
+    # name: (x86_64, aarch64)
+    "ptrace": (101, 117), "process_vm_readv": (310, 270), "process_vm_writev": (311, 271),
+    "kcmp": (312, 272), "pidfd_open": (434, 434), "pidfd_send_signal": (424, 424),
+    "pidfd_getfd": (438, 438),
+    "bpf": (321, 280), "perf_event_open": (298, 241), "userfaultfd": (323, 282),
+    "io_uring_setup": (425, 425), "io_uring_enter": (426, 426), "io_uring_register": (427, 427),
+    "keyctl": (250, 219), "add_key": (248, 217), "request_key": (249, 218),
+    "mount": (165, 40), "umount2": (166, 39), "pivot_root": (155, 41), "chroot": (161, 51),
+    "move_mount": (429, 429), "open_tree": (428, 428), "fsopen": (430, 430),
+    "fsconfig": (431, 431), "fsmount": (432, 432), "fspick": (433, 433),
+    "mount_setattr": (442, 442), "unshare": (272, 97), "setns": (308, 268),
+    "name_to_handle_at": (303, 264), "open_by_handle_at": (304, 265),
+    "lookup_dcookie": (212, 18), "fanotify_init": (300, 262),
+    "mknod": (133, None), "mknodat": (259, 33),
+    "kexec_load": (246, 104), "kexec_file_load": (320, 294), "reboot": (169, 142),
+    "init_module": (175, 105), "finit_module": (313, 273), "delete_module": (176, 106),
+    "acct": (163, 89), "swapon": (167, 224), "swapoff": (168, 225), "syslog": (103, 116),
+    "quotactl": (179, 60), "quotactl_fd": (443, 443), "vhangup": (153, 58),
+    "settimeofday": (164, 170), "clock_settime": (227, 112), "clock_adjtime": (305, 266),
+    "adjtimex": (159, 171), "nfsservctl": (180, 42),
+    "iopl": (172, None), "ioperm": (173, None), "modify_ldt": (154, None),
+    "uselib": (134, None), "ustat": (136, None), "sysfs": (139, None), "_sysctl": (156, None),
+}
+_ARCHITECTURES = {"x86_64": (0, 0xC000003E), "aarch64": (1, 0xC00000B7)}  # AUDIT_ARCH_*
+_X32_BIT = 0x40000000  # x86_64's x32 ABI: the same calls under other numbers
+
+_LD_ABS_W, _JEQ_K, _JGE_K, _RET_K = 0x20, 0x15, 0x35, 0x06
+_RET_ALLOW, _RET_KILL, _RET_EPERM = 0x7FFF0000, 0x80000000, 0x00050000 | 1  # errno EPERM
+
+
+def seccomp_filter(machine: str | None = None) -> bytes:
+    """The classic-BPF program (``struct sock_filter[]``, what ``bwrap --seccomp FD`` reads)
+    that refuses :data:`_REFUSED_CALLS` with EPERM, and kills a process that uses another
+    architecture's calls (or x86_64's x32 numbers) to get around it. ``machine`` is
+    ``platform.machine()`` by default; ValueError for one this table does not cover."""
+    machine = machine or platform.machine()
+    if machine not in _ARCHITECTURES:
+        raise ValueError(f"seccomp_filter: machine must be one of {sorted(_ARCHITECTURES)}, "
+                         f"got {machine!r}")
+    column, audit_arch = _ARCHITECTURES[machine]
+    numbers = sorted({n[column] for n in _REFUSED_CALLS.values() if n[column] is not None})
+    program = [(_LD_ABS_W, 0, 0, 4),  # seccomp_data.arch
+               (_JEQ_K, 1, 0, audit_arch),
+               (_RET_K, 0, 0, _RET_KILL),
+               (_LD_ABS_W, 0, 0, 0)]  # seccomp_data.nr
+    deny_at = len(program) + (1 if machine == "x86_64" else 0) + len(numbers) + 1
+    if machine == "x86_64":
+        program.append((_JGE_K, deny_at - len(program) - 1, 0, _X32_BIT))
+    for number in numbers:
+        program.append((_JEQ_K, deny_at - len(program) - 1, 0, number))
+    program.append((_RET_K, 0, 0, _RET_ALLOW))
+    program.append((_RET_K, 0, 0, _RET_EPERM))
+    assert len(program) == deny_at + 1 and all(0 <= jt < 256 for _, jt, _, _ in program)
+    return b"".join(struct.pack("=HBBI", *instruction) for instruction in program)
+
+
+def refused_calls(machine: str | None = None) -> dict[str, int]:
+    """The calls :func:`seccomp_filter` refuses on ``machine``, by name."""
+    column, _ = _ARCHITECTURES[machine or platform.machine()]
+    return {name: n[column] for name, n in _REFUSED_CALLS.items() if n[column] is not None}
+
+
+# ----------------------------------------------------------------------------- cgroups
+class CgroupError(RuntimeError):
+    pass
+
+
+def _own_cgroups() -> dict[str, str]:
+    """This process's cgroup path per v1 controller, and under "" the v2 (unified) one."""
+    found = {}
+    try:
+        lines = Path("/proc/self/cgroup").read_text().splitlines()
+    except OSError:
+        return found
+    for line in lines:
+        _, controllers, path = line.split(":", 2)
+        for controller in controllers.split(",") if controllers else [""]:
+            found[controller] = path
+    return found
+
+
+class Cgroup:
+    """A cgroup for one sandbox (v1: a folder per controller; v2: one folder), created under
+    this process's own cgroup (``parent`` names a folder of ours to nest in).
+
+    >>> Cgroup.version() in ("v1", "v2", None)
+    True
+    """
+
+    V1_CONTROLLERS = ("memory", "pids", "cpu")
+    BASE = Path("/sys/fs/cgroup")
+
+    def __init__(self, name: str, limits: Limits):
+        self.name = name
+        self.folders: dict[str, Path] = {}
+        kind = self.version()
+        if kind is None:
+            raise CgroupError("no cgroup hierarchy with the memory and pids controllers is "
+                              "mounted under /sys/fs/cgroup")
+        own = _own_cgroups()
+        try:
+            if kind == "v1":
+                for controller in self.V1_CONTROLLERS:
+                    root = self.BASE / controller
+                    if not (root / "cgroup.procs").exists():
+                        if controller == "cpu":
+                            continue  # the CPU quota is a courtesy, not a boundary
+                        raise CgroupError(f"the {controller} controller is not mounted")
+                    folder = root / own.get(controller, "/").lstrip("/") / name
+                    folder.mkdir(parents=True)
+                    self.folders[controller] = folder
+                memory = self.folders["memory"]
+                (memory / "memory.limit_in_bytes").write_text(str(limits.memory))
+                if (memory / "memory.memsw.limit_in_bytes").exists():  # swap counts too
+                    (memory / "memory.memsw.limit_in_bytes").write_text(str(limits.memory))
+                (self.folders["pids"] / "pids.max").write_text(str(limits.processes))
+                if "cpu" in self.folders:
+                    period = int((self.folders["cpu"] / "cpu.cfs_period_us").read_text())
+                    (self.folders["cpu"] / "cpu.cfs_quota_us").write_text(
+                        str(int(period * limits.cpu_cores)))
+            else:
+                folder = self._v2_parent(own.get("", "/")) / name
+                folder.mkdir(parents=True)
+                self.folders[""] = folder
+                (folder / "memory.max").write_text(str(limits.memory))
+                if (folder / "memory.swap.max").exists():
+                    (folder / "memory.swap.max").write_text("0")
+                (folder / "pids.max").write_text(str(limits.processes))
+                if (folder / "cpu.max").exists():
+                    (folder / "cpu.max").write_text(f"{int(100000 * limits.cpu_cores)} 100000")
+        except OSError as error:
+            self.remove()
+            raise CgroupError(f"cannot create the cgroup {name} ({error}); the grader needs "
+                              "to run as root, or in a cgroup delegated to it") from None
+
+    @classmethod
+    def version(cls) -> str | None:
+        if (cls.BASE / "memory" / "cgroup.procs").exists() \
+                and (cls.BASE / "pids" / "cgroup.procs").exists():
+            return "v1"
+        controllers = cls.BASE / "cgroup.controllers"
+        if controllers.exists() and {"memory", "pids"} <= set(controllers.read_text().split()):
+            return "v2"
+        return None
+
+    def _v2_parent(self, own: str) -> Path:
+        """A v2 folder whose children may have the memory and pids controllers. Processes may
+        not sit in a folder whose controllers are handed to children, so the grader's own
+        folder will not do; a folder beside the tree's root (as root) does."""
+        folder = self.BASE / "lib-grade"
+        folder.mkdir(exist_ok=True)
+        wanted = {"memory", "pids", "cpu"} & set((folder / "cgroup.controllers").read_text()
+                                                   .split())
+        enabled = set((folder / "cgroup.subtree_control").read_text().split())
+        if not wanted <= enabled:
+            (folder / "cgroup.subtree_control").write_text(
+                " ".join(f"+{c}" for c in sorted(wanted - enabled)))
+        return folder
+
+    # -- membership
+    def procs_files(self) -> list[Path]:
+        return [folder / "cgroup.procs" for folder in self.folders.values()]
+
+    def enter_command(self, command: list[str]) -> list[str]:
+        """``command`` prefixed so that it runs inside this cgroup (a shell writes its own pid
+        into every ``cgroup.procs``, then becomes the command): everything it starts is in."""
+        writes = " && ".join(f"echo $$ > {shlex.quote(str(f))}" for f in self.procs_files())
+        return ["/bin/sh", "-c", f'{writes} && exec "$@"', "sh", *command]
+
+    def pids(self) -> list[int]:
+        found = set()
+        for procs in self.procs_files():
+            try:
+                found |= {int(p) for p in procs.read_text().split()}
+            except OSError:
+                pass
+        return sorted(found)
+
+    def memory_events(self) -> dict:
+        """How often the memory limit was hit (``limit_hits``) and processes were killed for
+        it (``oom_kills``), where the hierarchy tells."""
+        events = {"limit_hits": 0, "oom_kills": 0}
+        try:
+            if "memory" in self.folders:
+                folder = self.folders["memory"]
+                events["limit_hits"] = int((folder / "memory.failcnt").read_text())
+                for line in (folder / "memory.oom_control").read_text().splitlines():
+                    key, _, value = line.partition(" ")
+                    if key == "oom_kill":
+                        events["oom_kills"] = int(value)
+            elif "" in self.folders:
+                for line in (self.folders[""] / "memory.events").read_text().splitlines():
+                    key, _, value = line.partition(" ")
+                    if key == "max":
+                        events["limit_hits"] = int(value)
+                    elif key == "oom_kill":
+                        events["oom_kills"] = int(value)
+        except (OSError, ValueError):
+            pass
+        return events
+
+    def kill(self, seconds: float = 5.0) -> list[int]:
+        """SIGKILL everything in the cgroup until it is empty; the pids still there after
+        ``seconds`` (none, unless a process is stuck in the kernel of the operating system)."""
+        if "" in self.folders and (self.folders[""] / "cgroup.kill").exists():
+            try:
+                (self.folders[""] / "cgroup.kill").write_text("1")
+            except OSError:
+                pass
+        deadline = time.monotonic() + seconds
+        while True:
+            pids = self.pids()
+            if not pids or time.monotonic() > deadline:
+                return pids
+            for pid in pids:
+                try:
+                    os.kill(pid, signal.SIGKILL)
+                except OSError:
+                    pass
+            time.sleep(0.01)
+
+    def remove(self) -> None:
+        for folder in self.folders.values():
+            try:
+                folder.rmdir()
+            except OSError:
+                pass
+        self.folders = {k: f for k, f in self.folders.items() if f.exists()}
+
+
+# ----------------------------------------------------------------------------- the sandbox
+def _python_folders() -> list[str]:
+    """What the kernel's Python needs to run: its installation and the virtual environment
+    (the same paths inside as outside, so that the interpreter finds itself)."""
+    folders = {os.path.realpath(p) for p in (sys.base_prefix, sys.base_exec_prefix,
+                                              sys.prefix, sys.exec_prefix)}
+    folders.add(os.path.dirname(os.path.realpath(sys.executable)))
+    # nothing under /usr twice, and no folder inside another
+    kept = sorted(f for f in folders if not f.startswith("/usr/") and f != "/usr")
+    return [f for f in kept if not any(f != o and f.startswith(o + "/") for o in kept)]
+
+
+def _system_links() -> list[str]:
+    """/bin, /lib, ... as the host has them: symlinks into /usr (merged /usr) or folders."""
+    arguments = []
+    for name in ("/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"):
+        if os.path.islink(name):
+            arguments += ["--symlink", os.readlink(name), name]
+        elif os.path.isdir(name):
+            arguments += ["--ro-bind", name, name]
+    return arguments
+
+
+class Sandbox:
+    """One kernel's sandbox: :meth:`start` it with the launcher's arguments, reach its files
+    with :meth:`host_path`, :meth:`interrupt` it, and :meth:`close` it (always)."""
+
+    isolated = True
+
+    def __init__(self, edition: Path, limits: Limits, env: dict[str, str], name: str):
+        self.edition, self.limits, self.env, self.name = Path(edition), limits, env, name
+        self.process: subprocess.Popen | None = None
+        self.init_pid: int | None = None  # the sandbox's process 1, as the host sees it
+        self.pid: int | None = None  # the kernel (process 2 inside)
+        self.cgroup: Cgroup | None = None
+        self.log = tempfile.TemporaryFile()  # bubblewrap's and the launcher's messages
+
+    def command(self, launcher_arguments: list[str], files: dict[str, int],
+                info_fd: int, seccomp_fd: int) -> list[str]:
+        limits = self.limits
+        command = ["bwrap", "--unshare-user", "--unshare-pid", "--unshare-ipc", "--unshare-net",
+                   "--unshare-uts", "--unshare-cgroup-try", "--disable-userns",
+                   "--uid", str(INSIDE_UID), "--gid", str(INSIDE_UID), "--hostname", "sandbox",
+                   "--die-with-parent", "--new-session", "--cap-drop", "ALL",
+                   "--ro-bind", "/usr", "/usr", *_system_links()]
+        for folder in _python_folders():
+            command += ["--ro-bind", folder, folder]
+        command += ["--ro-bind", str(self.edition), INSIDE_EDITION,
+                    "--ro-bind", str(LAUNCHER), INSIDE_LAUNCHER,
+                    "--proc", "/proc", "--dev", "/dev",
+                    "--size", str(limits.shm_size), "--tmpfs", "/dev/shm",
+                    "--size", str(limits.tmp_size), "--tmpfs", "/tmp",
+                    "--size", str(limits.home_size), "--tmpfs", INSIDE_HOME,
+                    "--size", str(2**20), "--tmpfs", INSIDE_KERNEL]
+        for inside, fd in files.items():
+            command += ["--ro-bind-data", str(fd), inside]
+        command += ["--remount-ro", "/", "--chdir", INSIDE_HOME, "--clearenv"]
+        for key, value in self.env.items():
+            command += ["--setenv", key, value]
+        command += ["--seccomp", str(seccomp_fd), "--info-fd", str(info_fd),
+                    "--", sys.executable, "-I", "-B", INSIDE_LAUNCHER, *launcher_arguments]
+        return command
+
+    def start(self, launcher_arguments: list[str], files: dict[str, bytes]) -> None:
+        """Create the cgroup and the sandbox and run the launcher in it; ``files`` are written
+        read-only at their paths inside (the connection file). Raises RuntimeError naming
+        what failed."""
+        bwrap = shutil.which("bwrap")
+        if bwrap is None:
+            raise RuntimeError("bubblewrap (bwrap) is not installed")
+        self.cgroup = Cgroup(self.name, self.limits)
+        pipes = []  # read ends we hand to bubblewrap, and our ends
+        try:
+            data_fds = {}
+            for inside, content in files.items():
+                data_fds[inside] = self._pipe_with(content, pipes)
+            seccomp_fd = self._pipe_with(seccomp_filter(), pipes)
+            info_read, info_write = os.pipe()
+            pipes += [info_write]
+            command = self.command(launcher_arguments, data_fds, info_write, seccomp_fd)
+            command[0] = bwrap
+            self.process = subprocess.Popen(
+                self.cgroup.enter_command(command), stdin=subprocess.DEVNULL, stdout=self.log,
+                stderr=self.log, pass_fds=[*data_fds.values(), seccomp_fd, info_write],
+                close_fds=True)
+        finally:
+            for fd in pipes:
+                os.close(fd)
+        try:
+            self.init_pid = self._child_pid(info_read)
+        finally:
+            os.close(info_read)
+        self.pid = self._kernel_pid()
+
+    def _kernel_pid(self) -> int:
+        """The launcher's pid as the host sees it: the only child of bubblewrap's process 1
+        of the sandbox (which reaps orphans, and ends the sandbox when the kernel ends)."""
+        children = Path(f"/proc/{self.init_pid}/task/{self.init_pid}/children")
+        deadline = time.monotonic() + _START_SECONDS
+        while time.monotonic() < deadline:
+            try:
+                pids = children.read_text().split()
+            except OSError:
+                pids = []
+            if pids:
+                return int(pids[0])
+            if self.process.poll() is not None:
+                break
+            time.sleep(0.002)
+        raise RuntimeError(f"the sandbox did not start its kernel: {self.messages() or '?'}")
+
+    @staticmethod
+    def _pipe_with(content: bytes, pipes: list) -> int:
+        """A pipe holding ``content`` (written now: it fits the pipe's buffer), its read end."""
+        if len(content) > 60_000:
+            raise ValueError("Sandbox: a file handed in must be under 60 kB")
+        read, write = os.pipe()
+        os.write(write, content)
+        os.close(write)
+        pipes.append(read)
+        return read
+
+    def _child_pid(self, info_read: int) -> int:
+        deadline = time.monotonic() + _START_SECONDS
+        text = b""
+        while b"}" not in text:
+            remaining = deadline - time.monotonic()
+            if remaining <= 0 or self.process.poll() is not None:
+                raise RuntimeError(f"the sandbox did not start: {self.messages() or 'no reply'}")
+            ready, _, _ = select.select([info_read], [], [], min(remaining, 0.5))
+            if ready:
+                chunk = os.read(info_read, 4096)
+                if not chunk and self.process.poll() is not None:
+                    continue
+                text += chunk
+        return int(json.loads(text.decode())["child-pid"])
+
+    def host_path(self, inside: str) -> str:
+        """Where the host reaches the sandbox's path ``inside`` (through its root)."""
+        return f"/proc/{self.init_pid}/root{inside}"
+
+    def alive(self) -> bool:
+        return self.process is not None and self.process.poll() is None
+
+    def interrupt(self) -> None:
+        if self.pid is not None and self.alive():
+            try:
+                os.kill(self.pid, signal.SIGINT)
+            except OSError:
+                pass
+
+    def messages(self, chars: int = 600) -> str:
+        """The end of what bubblewrap and the launcher wrote (for the errors column)."""
+        try:
+            self.log.seek(0)
+            text = self.log.read().decode(errors="replace").strip()
+        except (OSError, ValueError):
+            return ""
+        return " | ".join(text.splitlines())[-chars:]
+
+    def memory_events(self) -> dict:
+        return self.cgroup.memory_events() if self.cgroup else {}
+
+    def close(self) -> list[int]:
+        """End everything in the sandbox and remove its cgroup; the pids that would not die
+        (none, normally)."""
+        left: list[int] = []
+        if self.process is not None:
+            try:
+                self.process.kill()  # bubblewrap; its child (the kernel) dies with it
+            except OSError:
+                pass
+            self.process.wait()
+        if self.cgroup is not None:
+            left = self.cgroup.kill()
+            self.cgroup.remove()
+        try:
+            self.log.close()
+        except OSError:
+            pass
+        return left
+
+
+class Unisolated(Sandbox):
+    """``--unsafe-no-isolation``: the launcher as a plain process of this user in a temporary
+    folder, with the rlimits only. The student's code can read and change whatever this user
+    can. For trying the grader on one's own notebooks, never for a class."""
+
+    isolated = False
+
+    def start(self, launcher_arguments: list[str], files: dict[str, bytes]) -> None:
+        self.folder = Path(tempfile.mkdtemp(prefix="unisolated-kernel-"))
+        for inside, content in files.items():
+            target = Path(self.host_path(inside))
+            target.parent.mkdir(parents=True, exist_ok=True)
+            target.write_bytes(content)
+        home = Path(self.host_path(INSIDE_HOME))
+        home.mkdir(parents=True, exist_ok=True)
+        (self.folder / "tmp").mkdir(exist_ok=True)
+        env = {**self.env, "HOME": str(home), "TMPDIR": str(self.folder / "tmp")}
+        env = {k: (v.replace(INSIDE_HOME, str(home)).replace("/tmp", str(self.folder / "tmp"))
+                   if k != "PATH" else v) for k, v in env.items()}
+        arguments = [a.replace(INSIDE_KERNEL, self.host_path(INSIDE_KERNEL))
+                     for a in launcher_arguments]
+        arguments[arguments.index("--edition") + 1] = str(self.edition)
+        self.process = subprocess.Popen(
+            [sys.executable, "-I", "-B", str(LAUNCHER), *arguments], stdin=subprocess.DEVNULL,
+            stdout=self.log, stderr=self.log, cwd=home, env=env, start_new_session=True)
+        self.pid = self.process.pid
+
+    def host_path(self, inside: str) -> str:
+        return str(self.folder) + inside
+
+    def close(self) -> list[int]:
+        if self.process is not None:
+            try:
+                os.killpg(self.process.pid, signal.SIGKILL)
+            except OSError:
+                pass
+            self.process.wait()
+        shutil.rmtree(getattr(self, "folder", ""), ignore_errors=True) \
+            if getattr(self, "folder", None) else None
+        try:
+            self.log.close()
+        except OSError:
+            pass
+        return []
+
+
+# ----------------------------------------------------------------------------- can we?
+_PROBE: list = []
+
+
+def unavailable() -> str | None:
+    """None when submissions can be sandboxed on this machine; otherwise what is missing and
+    how to fix it. Probes once per process: a cgroup, and bubblewrap running ``true``."""
+    if _PROBE:
+        return _PROBE[0]
+    _PROBE.append(_probe())
+    return _PROBE[0]
+
+
+def _probe() -> str | None:
+    if sys.platform != "linux":
+        return f"the sandbox needs Linux (namespaces, cgroups); this is {sys.platform}"
+    if shutil.which("bwrap") is None:
+        return ("bubblewrap is not installed (Debian/Ubuntu: apt-get install bubblewrap; "
+                "Fedora: dnf install bubblewrap)")
+    try:
+        seccomp_filter()
+    except ValueError as error:
+        return str(error)
+    try:
+        probe = Cgroup(f"lib-grade-probe-{os.getpid()}", Limits())
+    except CgroupError as error:
+        return str(error)
+    try:
+        run = subprocess.run(
+            probe.enter_command(["bwrap", "--unshare-user", "--unshare-pid", "--unshare-net",
+                                 "--unshare-ipc", "--disable-userns", "--die-with-parent",
+                                 "--ro-bind", "/usr", "/usr", *_system_links(), "--",
+                                 "/bin/true"]), capture_output=True, text=True, timeout=30)
+    except (OSError, subprocess.TimeoutExpired) as error:
+        return f"bubblewrap could not be run ({error})"
+    finally:
+        probe.kill()
+        probe.remove()
+    if run.returncode != 0:
+        return (f"bubblewrap cannot create namespaces here ({run.stderr.strip()[:300]}); "
+                "allow unprivileged user namespaces (sysctl kernel.unprivileged_userns_clone=1, "
+                "user.max_user_namespaces > 0; on Ubuntu 24.04 also "
+                "kernel.apparmor_restrict_unprivileged_userns=0) or run the grader as root")
+    return None
