@@ -132,8 +132,9 @@ _RET_ALLOW, _RET_KILL, _RET_EPERM = 0x7FFF0000, 0x80000000, 0x00050000 | 1  # er
 
 def seccomp_filter(machine: str | None = None) -> bytes:
     """The classic-BPF program (``struct sock_filter[]``, what ``bwrap --seccomp FD`` reads)
-    that refuses :data:`_REFUSED_CALLS` with EPERM, and kills a process that uses another
-    architecture's calls (or x86_64's x32 numbers) to get around it. ``machine`` is
+    that refuses :data:`_REFUSED_CALLS` with EPERM — and every call of x86_64's x32 ABI,
+    whose numbers would get around the list —, and kills a process that makes a call of
+    another architecture. ``machine`` is
     ``platform.machine()`` by default; ValueError for one this table does not cover."""
     machine = machine or platform.machine()
     if machine not in _ARCHITECTURES:
@@ -522,10 +523,11 @@ class Unisolated(Sandbox):
 
     def start(self, launcher_arguments: list[str], files: dict[str, bytes]) -> None:
         self.folder = Path(tempfile.mkdtemp(prefix="unisolated-kernel-"))
-        for inside, content in files.items():
+        for inside, content in files.items():  # the inside paths they name, made host paths
             target = Path(self.host_path(inside))
             target.parent.mkdir(parents=True, exist_ok=True)
-            target.write_bytes(content)
+            target.write_bytes(content.replace(INSIDE_KERNEL.encode(),
+                                               self.host_path(INSIDE_KERNEL).encode()))
         home = Path(self.host_path(INSIDE_HOME))
         home.mkdir(parents=True, exist_ok=True)
         (self.folder / "tmp").mkdir(exist_ok=True)

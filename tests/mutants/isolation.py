@@ -1,0 +1,22 @@
+"""Planted holes in lib/grading/isolation.py (see tests/mutation_check.py): each opens one of
+the sandbox's walls; the attack tests must notice."""
+
+MODULE = "lib/grading/isolation.py"
+TESTS = ["tests/test_isolation.py"]
+MUTANTS = [
+    ("the host's network", '"--unshare-ipc", "--unshare-net",', '"--unshare-ipc",'),
+    ("the host's processes", '["bwrap", "--unshare-user", "--unshare-pid", "--unshare-ipc"',
+     '["bwrap", "--unshare-user", "--unshare-ipc"'),
+    ("the host's files", '"--ro-bind", "/usr", "/usr", *_system_links()]',
+     '"--ro-bind", "/", "/"]'),
+    ("no system-call filter", 'command += ["--seccomp", str(seccomp_fd), "--info-fd"',
+     'command += ["--info-fd"'),
+    ("x32 numbers allowed", "program.append((_JGE_K, deny_at - len(program) - 1, 0, _X32_BIT))",
+     "program.append((_JGE_K, 0, 0, _X32_BIT))"),
+    ("no memory limit", 'memory = self.folders["memory"]\n', 'memory = Path(tempfile.mkdtemp())\n'),
+    ("no process limit", '(self.folders["pids"] / "pids.max").write_text(str(limits.processes))',
+     "pass"),
+    ("an unsized tmpfs", '"--size", str(limits.home_size), "--tmpfs", INSIDE_HOME,',
+     '"--tmpfs", INSIDE_HOME,'),
+    ("a daemon outlives the kernel", "left = self.cgroup.kill()", "left = []"),
+]
