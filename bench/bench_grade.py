@@ -102,23 +102,61 @@ def _bare_kernel() -> None:
     manager.shutdown_kernel(now=True)
 
 
+def _kernel_start(isolate: bool) -> float:
+    """Start one kernel (in its sandbox, or not) until it answers, then close it."""
+    from lib.grading import isolation, runner
+
+    kernel = runner._Kernel(runner._edition_copy(ROOT), isolation.Limits(), 300, isolate)
+    start = time.perf_counter()
+    problem = kernel.start(60)
+    elapsed = time.perf_counter() - start
+    kernel.close()
+    assert problem is None, problem
+    return elapsed
+
+
+def _bare_sandbox() -> None:
+    """The sandbox alone: a cgroup and bubblewrap's namespaces and mounts around /bin/true."""
+    from lib.grading import isolation
+
+    cgroup = isolation.Cgroup(f"lib-grade-bench-{time.monotonic_ns()}", isolation.Limits())
+    try:
+        subprocess.run(cgroup.enter_command([
+            "bwrap", "--unshare-user", "--unshare-pid", "--unshare-ipc", "--unshare-net",
+            "--unshare-uts", "--disable-userns", "--die-with-parent", "--ro-bind", "/usr", "/usr",
+            *isolation._system_links(), "--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp",
+            "--", "/bin/true"]), check=True)
+    finally:
+        cgroup.kill()
+        cgroup.remove()
+
+
 def _one_notebook_parts(folder: Path, repeat: int) -> list[Row]:
-    """Inside one grading process: the kernel server's start, one complete notebook in the
-    sandbox, and the checker on its answers."""
-    from lib.grading import checks, runner
+    """Inside one grading process: a kernel's start with and without the sandbox, one
+    complete notebook in the sandbox, and the checker on its answers."""
+    from lib.grading import checks, runner, wire
 
     good = submissions.write(submissions.NOTEBOOKS[0], folder, ROOT, folder / "never")
     start = time.perf_counter()
-    submission = runner.run_submission(good)  # starts the kernel server: its imports
+    submission = runner.run_submission(good)
     first = time.perf_counter() - start
     run, _ = timed(lambda: runner.run_submission(good), repeat)
+    sandboxed = sorted(_kernel_start(True) for _ in range(max(repeat, 3)))[max(repeat, 3) // 2]
+    plain = sorted(_kernel_start(False) for _ in range(max(repeat, 3)))[max(repeat, 3) // 2]
+    sandbox, _ = timed(_bare_sandbox, max(repeat, 5))
     fingerprints = checks.load_fingerprints()
-    grading, _ = timed(lambda: [checks.grade(key[-2:], value, fingerprints)
-                                for key, value in submission.answers.items()], repeat)
+    grading, _ = timed(lambda: [checks.grade(key[-2:], wire.loads(text), fingerprints)
+                                for key, value in submission.texts.items()
+                                for text in [value]], repeat)
     bare, _ = timed(_bare_kernel, repeat)
     return [
-        Row("grader: the first notebook of a worker (with the kernel server's start)", first,
-            1, "start and stop a bare kernel", bare),
+        Row("grader: a kernel's start in its sandbox (target: the sandbox <= 0.3 s)",
+            sandboxed, max(repeat, 3), "the same kernel started without the sandbox", plain,
+            f"the sandbox's own cost: {sandboxed - plain:+.3f} s"),
+        Row("grader: the sandbox alone (cgroup + bubblewrap around /bin/true)", sandbox,
+            max(repeat, 5), "the same kernel started without the sandbox", plain),
+        Row("grader: the first notebook of a worker", first, 1,
+            "start and stop a bare kernel", bare),
         Row("grader: run one complete notebook in the sandbox", run, repeat,
             "start and stop a bare kernel", bare),
         Row("grader: check its 7 answers (grader side)", grading, repeat,

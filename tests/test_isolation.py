@@ -42,12 +42,12 @@ pytestmark = pytest.mark.skipif(isolation.unavailable() is not None,
 
 
 def _grader_cgroup_processes() -> list[str]:
-    """Host processes that sit in a cgroup of the grader's sandboxes."""
+    """Host processes that sit in a cgroup of this test process's sandboxes."""
     found = []
     for proc in Path("/proc").iterdir():
         if proc.name.isdigit():
             try:
-                if "lib-grade-" in (proc / "cgroup").read_text():
+                if isolation.cgroup_prefix() in (proc / "cgroup").read_text():
                     found.append(proc.name)
             except OSError:
                 pass
@@ -55,8 +55,7 @@ def _grader_cgroup_processes() -> list[str]:
 
 
 def _grader_cgroups() -> list[str]:
-    base = Path("/sys/fs/cgroup")
-    return [str(p) for p in base.rglob("lib-grade-*") if p.is_dir()] if base.exists() else []
+    return [str(p) for p in isolation.run_cgroups(isolation.cgroup_prefix())]
 
 
 class _Listener:

@@ -58,7 +58,8 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["Cgroup", "Limits", "Sandbox", "Unisolated", "seccomp_filter", "unavailable"]
+__all__ = ["Cgroup", "Limits", "Sandbox", "Unisolated", "cgroup_prefix", "seccomp_filter",
+           "sweep", "unavailable"]
 
 #: The launcher inside the sandbox (sets the rlimits, then starts the IPython kernel).
 LAUNCHER = Path(__file__).resolve().parent / "sandbox.py"
@@ -331,16 +332,69 @@ class Cgroup:
         self.folders = {k: f for k, f in self.folders.items() if f.exists()}
 
 
+#: Set by the grader for its workers: the cgroups of one grading run share a prefix, so that
+#: the run can sweep them all at its end (:func:`sweep`), whatever became of a worker.
+RUN_VARIABLE = "LIB_GRADE_RUN"
+
+
+def cgroup_prefix(run: str | None = None) -> str:
+    """``lib-grade-RUN-`` for the run ``run`` (default: :data:`RUN_VARIABLE`, else this
+    process's pid): the start of the names of the run's cgroups."""
+    run = run or os.environ.get(RUN_VARIABLE) or str(os.getpid())
+    return f"lib-grade-{run}-"
+
+
+def run_cgroups(prefix: str) -> list[Path]:
+    """The cgroup folders whose names start with ``prefix``, in every hierarchy."""
+    found = []
+    for base in Cgroup.BASE.iterdir() if Cgroup.BASE.exists() else []:
+        found += [p for p in base.rglob(f"{prefix}*") if p.is_dir()]
+    if (Cgroup.BASE / "lib-grade").exists():
+        found += [p for p in (Cgroup.BASE / "lib-grade").glob(f"{prefix}*") if p.is_dir()]
+    return sorted(set(found))
+
+
+def sweep(prefix: str) -> list[str]:
+    """Kill every process in the cgroups named ``prefix``... and remove them; the folders that
+    could not be removed. The grader calls it when a run ends."""
+    left = []
+    for folder in run_cgroups(prefix):
+        for _ in range(100):
+            try:
+                pids = [int(p) for p in (folder / "cgroup.procs").read_text().split()]
+            except OSError:
+                break
+            if not pids:
+                break
+            for pid in pids:
+                try:
+                    os.kill(pid, signal.SIGKILL)
+                except OSError:
+                    pass
+            time.sleep(0.01)
+        try:
+            folder.rmdir()
+        except OSError:
+            left.append(str(folder))
+    return left
+
+
 # ----------------------------------------------------------------------------- the sandbox
 def _python_folders() -> list[str]:
     """What the kernel's Python needs to run: its installation and the virtual environment
     (the same paths inside as outside, so that the interpreter finds itself)."""
-    folders = {os.path.realpath(p) for p in (sys.base_prefix, sys.base_exec_prefix,
-                                              sys.prefix, sys.exec_prefix)}
+    prefixes = (sys.base_prefix, sys.base_exec_prefix, sys.prefix, sys.exec_prefix)
+    folders = {os.path.realpath(p) for p in prefixes} | {_normal(p) for p in prefixes}
     folders.add(os.path.dirname(os.path.realpath(sys.executable)))
     # nothing under /usr twice, and no folder inside another
     kept = sorted(f for f in folders if not f.startswith("/usr/") and f != "/usr")
     return [f for f in kept if not any(f != o and f.startswith(o + "/") for o in kept)]
+
+
+def _normal(path: str) -> str:
+    """``path`` absolute and without ``..`` (symbolic links kept: a virtual environment's
+    python must be started by its own path)."""
+    return os.path.normpath(os.path.abspath(path))
 
 
 def _system_links() -> list[str]:
@@ -391,7 +445,8 @@ class Sandbox:
         for key, value in self.env.items():
             command += ["--setenv", key, value]
         command += ["--seccomp", str(seccomp_fd), "--info-fd", str(info_fd),
-                    "--", sys.executable, "-I", "-B", INSIDE_LAUNCHER, *launcher_arguments]
+                    "--", _normal(sys.executable), "-I", "-B", INSIDE_LAUNCHER,
+                    *launcher_arguments]
         return command
 
     def start(self, launcher_arguments: list[str], files: dict[str, bytes]) -> None:

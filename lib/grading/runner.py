@@ -190,6 +190,11 @@ def _context():
     if not _CONTEXT:
         context = zmq.Context()
         context.setsockopt(zmq.MAXMSGSIZE, MAX_MESSAGE_BYTES)
+        # a few messages buffered, not thousands: a kernel flooding its output channel must
+        # not fill the grader's memory (what is dropped is output, which only counts)
+        context.setsockopt(zmq.RCVHWM, 64)
+        # the client connects before the kernel has made its sockets: retry often
+        context.setsockopt(zmq.RECONNECT_IVL, 10)
         _CONTEXT.append(context)
     return _CONTEXT[0]
 
@@ -204,7 +209,7 @@ class _Kernel:
                  isolate: bool):
         kind = isolation.Sandbox if isolate else isolation.Unisolated
         self.sandbox = kind(edition, limits, dict(KERNEL_ENV),
-                            name=f"lib-grade-{os.getpid()}-{next(_NAMES)}")
+                            name=f"{isolation.cgroup_prefix()}{os.getpid()}-{next(_NAMES)}")
         self.limits, self.cpu_seconds = limits, cpu_seconds
         self.client = None
 

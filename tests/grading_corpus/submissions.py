@@ -186,6 +186,16 @@ NOTEBOOKS = [
              errors=("not a notebook",)),
     Notebook("empty_notebook", points=dict.fromkeys(PARTS, 0),
              reasons=dict.fromkeys(PARTS, "does not define")),
+    # answers that must not be lost (the read-out is out of band, after every cell)
+    Notebook("resets_stdout", cells("import sys\nsys.stdout = sys.__stdout__\n", answer_cells())),
+    Notebook("answers_through_globals", cells(
+        answer_cells(FIRST_FIVE),
+        CORRECT["2a"].replace("answer_2a", "_mine") + "globals()['answer_' + '2a'] = _mine\n",
+        CORRECT["2b"].replace("answer_2b", "_mine") + "globals()['answer_' + '2b'] = _mine\n",
+        ENDLESS), errors=("did not finish", "interrupted")),
+    Notebook("huge_answer_first", cells(
+        answer_cells(("1a", "1b", "1c", "1d", "1e", "2b")), "answer_2a = 'x' * 12_000_000\n"),
+        _points(**{"2a": 0}), {"2a": "too large"}),
 ]
 
 
