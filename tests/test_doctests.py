@@ -14,7 +14,7 @@ MODULES = sorted(m.name for m in pkgutil.walk_packages(lib.__path__, "lib."))
 # modules whose behaviour is all in figures, commands or tables, without docstring examples
 WITHOUT_EXAMPLES = {"lib.figures", "lib.tasks", "lib.exercise1", "lib.exercise1_mistakes",
                     "lib.animation", "lib.grade", "lib.grading", "lib.grading.runner",
-                    "lib.grading.sandbox", "lib.grading.fingerprints"}
+                    "lib.grading.zygote", "lib.grading.fingerprints"}
 
 
 @pytest.mark.parametrize("name", MODULES)

@@ -146,7 +146,7 @@ def test_nothing_outside_was_touched(sandboxed):
 
 def test_the_kernel_sees_only_itself_and_the_edition(sandboxed):
     report = sandboxed["report"]
-    assert report["pids"] == ["ok", "[1, 2]"]
+    assert report["pids"] == ["ok", "[1, 2]"]  # the placeholder and the kernel
     assert report["uid"] == ["ok", f"({isolation.INSIDE_UID}, {isolation.INSIDE_UID}, "
                                    f"{isolation.INSIDE_UID})"]
     assert report["read_reference"][0] == "FileNotFoundError"

@@ -3,32 +3,39 @@
 A submission is hostile code until graded, and nothing inside a Python interpreter can be
 trusted to contain it (anything the student's code can reach it can undo). So each kernel runs
 in a sandbox the kernel of the operating system enforces, made with `bubblewrap
-<https://github.com/containers/bubblewrap>`_ (Debian's ``bubblewrap``) and a cgroup:
+<https://github.com/containers/bubblewrap>`_ (Debian's ``bubblewrap``) and a cgroup, one per
+notebook:
 
-- **namespaces**: its own user (uid 1000 inside, no capabilities), PID (it sees no other
-  process than bubblewrap's process 1 and its own: not the grader, not a classmate's
-  kernel), IPC, UTS, cgroup, network
-  (only its own loopback: no network, no socket of the grader or of any other kernel) and mount
-  namespace; nested user namespaces are disabled;
+- **namespaces**: its own user (uid 1000 inside, no capabilities), PID (it sees only its own
+  processes and the sandbox's placeholder, process 1, which a signal from inside cannot end:
+  not the grader, not a classmate's kernel), IPC, UTS, cgroup, network (only its own
+  loopback: no network, no socket of the grader or of any other kernel) and mount namespace;
 - **files**: a read-only view of the operating system's programs (``/usr``), the Python that
-  runs the kernel and the student edition (``/edition``: :data:`lib.grading.edition.
-  STUDENT_FILES`) — no ``/etc``, no home folder, no repository, no other submission, no grader
-  file; the root is read-only; the only writable places are small private tmpfs mounts
-  (``/home/student``, ``/tmp``, ``/dev/shm``, ``/run/kernel``) that vanish with the sandbox;
+  runs the kernel and the student edition (:data:`lib.grading.edition.STUDENT_FILES`, a
+  private copy, at the path the zygote imported it from) — no ``/etc``, no home folder, no
+  repository, no other submission, no grader file; the root is read-only; the only writable
+  places are small private tmpfs mounts (``/home/student``, ``/tmp``, ``/dev/shm``,
+  ``/run/kernel``) that vanish with the sandbox;
 - **limits**: a cgroup caps all of its memory (anonymous, tmpfs, shared memory, memfd: the
   kernel charges them all to the cgroup), its processes and threads (``pids.max``) and its CPU
-  (one core); rlimits inside (:mod:`lib.grading.sandbox`) add address space, CPU seconds, file
-  size and no core dumps; the grader enforces the wall-clock limits and kills the sandbox;
+  (one core); rlimits add address space (a MemoryError before the cgroup's kill), CPU
+  seconds, file size, no core dumps, no real-time priority; the grader enforces the
+  wall-clock limits and kills the sandbox;
 - **system calls**: a seccomp filter (:func:`seccomp_filter`) refuses with EPERM the calls a
   notebook has no use for and that widen the attack surface of the kernel of the operating
-  system (ptrace, bpf, io_uring, perf events, keyrings, mount, namespaces, pidfds, ...).
+  system (ptrace, bpf, io_uring, perf events, keyrings, mount, new namespaces, pidfds, ...).
   Real-time scheduling is refused by RLIMIT_RTPRIO = 0 instead (libzmq sets its threads'
   ordinary policy with the same calls).
 
+The kernel itself is not started by bubblewrap: a zygote (:mod:`lib.grading.zygote`) that has
+imported IPython's kernel, sympy and the checker once forks it, and the child joins the
+sandbox's cgroup and namespaces, drops every capability, sets no-new-privileges and installs
+the same seccomp filter before any student code runs — a second of CPU saved per notebook.
+
 The grader talks to the kernel over ZeroMQ unix sockets that the kernel creates in its own
 ``/run/kernel`` tmpfs; the grader reaches them through ``/proc/PID/root`` (:meth:`Sandbox.
-host_path`), so nothing of the host is writable from inside. Killing the sandbox's first
-process ends its PID namespace, which the kernel of the operating system empties at once;
+host_path`), so nothing of the host is writable from inside. Killing bubblewrap ends the
+sandbox's PID namespace, which the kernel of the operating system empties at once;
 :meth:`Sandbox.close` then checks that the cgroup is empty and removes it — nothing a
 submission started outlives it.
 
@@ -61,13 +68,11 @@ from pathlib import Path
 __all__ = ["Cgroup", "Limits", "Sandbox", "Unisolated", "cgroup_prefix", "seccomp_filter",
            "sweep", "unavailable"]
 
-#: The launcher inside the sandbox (sets the rlimits, then starts the IPython kernel).
-LAUNCHER = Path(__file__).resolve().parent / "sandbox.py"
-INSIDE_EDITION = "/edition"
 INSIDE_HOME = "/home/student"
 INSIDE_KERNEL = "/run/kernel"  # the kernel's sockets and connection file
-INSIDE_LAUNCHER = "/run/grader/kernel.py"
 INSIDE_UID = 1000
+#: The sandbox's process 1 until it is closed: the kernel joins its namespaces.
+PLACEHOLDER = "/usr/bin/sleep"
 _START_SECONDS = 10.0  # for bubblewrap to report its first process
 
 
@@ -126,16 +131,23 @@ _REFUSED_CALLS = {
 }
 _ARCHITECTURES = {"x86_64": (0, 0xC000003E), "aarch64": (1, 0xC00000B7)}  # AUDIT_ARCH_*
 _X32_BIT = 0x40000000  # x86_64's x32 ABI: the same calls under other numbers
+_CLONE = (56, 220)  # clone: allowed, unless its flags ask for a new namespace
+_CLONE3 = 435  # clone3 passes its flags in memory a filter cannot read: ENOSYS, and the C
+# library falls back to clone
+_NAMESPACE_FLAGS = 0x7E020000  # CLONE_NEWNS | NEWCGROUP | NEWUTS | NEWIPC | NEWUSER | NEWPID
+# | NEWNET
 
-_LD_ABS_W, _JEQ_K, _JGE_K, _RET_K = 0x20, 0x15, 0x35, 0x06
-_RET_ALLOW, _RET_KILL, _RET_EPERM = 0x7FFF0000, 0x80000000, 0x00050000 | 1  # errno EPERM
+_LD_ABS_W, _JEQ_K, _JGE_K, _JSET_K, _RET_K = 0x20, 0x15, 0x35, 0x45, 0x06
+_RET_ALLOW, _RET_KILL = 0x7FFF0000, 0x80000000
+_RET_EPERM, _RET_ENOSYS = 0x00050000 | 1, 0x00050000 | 38  # SECCOMP_RET_ERRNO | errno
 
 
 def seccomp_filter(machine: str | None = None) -> bytes:
-    """The classic-BPF program (``struct sock_filter[]``, what ``bwrap --seccomp FD`` reads)
-    that refuses :data:`_REFUSED_CALLS` with EPERM — and every call of x86_64's x32 ABI,
-    whose numbers would get around the list —, and kills a process that makes a call of
-    another architecture. ``machine`` is
+    """The classic-BPF program (``struct sock_filter[]``, what ``bwrap --seccomp FD`` and
+    ``prctl(PR_SET_SECCOMP)`` read) that refuses with EPERM :data:`_REFUSED_CALLS`, every call
+    of x86_64's x32 ABI (whose numbers would get around the list) and a ``clone`` that asks
+    for a new namespace; answers ``clone3`` with ENOSYS (the C library then uses ``clone``);
+    and kills a process that makes a call of another architecture. ``machine`` is
     ``platform.machine()`` by default; ValueError for one this table does not cover."""
     machine = machine or platform.machine()
     if machine not in _ARCHITECTURES:
@@ -143,18 +155,35 @@ def seccomp_filter(machine: str | None = None) -> bytes:
                          f"got {machine!r}")
     column, audit_arch = _ARCHITECTURES[machine]
     numbers = sorted({n[column] for n in _REFUSED_CALLS.values() if n[column] is not None})
-    program = [(_LD_ABS_W, 0, 0, 4),  # seccomp_data.arch
-               (_JEQ_K, 1, 0, audit_arch),
-               (_RET_K, 0, 0, _RET_KILL),
-               (_LD_ABS_W, 0, 0, 0)]  # seccomp_data.nr
-    deny_at = len(program) + (1 if machine == "x86_64" else 0) + len(numbers) + 1
+    program: list = [(_LD_ABS_W, 0, 0, 4),  # seccomp_data.arch
+                     (_JEQ_K, 1, 0, audit_arch),
+                     (_RET_K, 0, 0, _RET_KILL),
+                     (_LD_ABS_W, 0, 0, 0)]  # seccomp_data.nr
+    # the jumps to the four exits at the end, filled in once the program's length is known
+    jumps = []
     if machine == "x86_64":
-        program.append((_JGE_K, deny_at - len(program) - 1, 0, _X32_BIT))
+        jumps.append((len(program), "deny"))
+        program.append([_JGE_K, 0, 0, _X32_BIT])
+    jumps.append((len(program), "clone"))
+    program.append([_JEQ_K, 0, 0, _CLONE[column]])
+    jumps.append((len(program), "enosys"))
+    program.append([_JEQ_K, 0, 0, _CLONE3])
     for number in numbers:
-        program.append((_JEQ_K, deny_at - len(program) - 1, 0, number))
+        jumps.append((len(program), "deny"))
+        program.append([_JEQ_K, 0, 0, number])
+    exits = {"allow": len(program)}
     program.append((_RET_K, 0, 0, _RET_ALLOW))
+    exits["clone"] = len(program)
+    program.append((_LD_ABS_W, 0, 0, 16))  # the low half of seccomp_data.args[0]: the flags
+    program.append((_JSET_K, 1, 0, _NAMESPACE_FLAGS))
+    program.append((_RET_K, 0, 0, _RET_ALLOW))
+    exits["deny"] = len(program)
     program.append((_RET_K, 0, 0, _RET_EPERM))
-    assert len(program) == deny_at + 1 and all(0 <= jt < 256 for _, jt, _, _ in program)
+    exits["enosys"] = len(program)
+    program.append((_RET_K, 0, 0, _RET_ENOSYS))
+    for index, target in jumps:
+        program[index][1] = exits[target] - index - 1
+        assert 0 <= program[index][1] < 256
     return b"".join(struct.pack("=HBBI", *instruction) for instruction in program)
 
 
@@ -397,6 +426,11 @@ def _normal(path: str) -> str:
     return os.path.normpath(os.path.abspath(path))
 
 
+def python_executable() -> str:
+    """This Python, by a path that is the same inside the sandbox."""
+    return _normal(sys.executable)
+
+
 def _system_links() -> list[str]:
     """/bin, /lib, ... as the host has them: symlinks into /usr (merged /usr) or folders."""
     arguments = []
@@ -409,63 +443,63 @@ def _system_links() -> list[str]:
 
 
 class Sandbox:
-    """One kernel's sandbox: :meth:`start` it with the launcher's arguments, reach its files
-    with :meth:`host_path`, :meth:`interrupt` it, and :meth:`close` it (always)."""
+    """One notebook's sandbox. :meth:`start` makes its cgroup and bubblewrap's namespaces and
+    mounts around a placeholder process; :meth:`kernel_request` is what the zygote
+    (:mod:`lib.grading.zygote`) needs to fork the kernel into it; :meth:`watch` follows that
+    kernel; :meth:`host_path` reaches the sandbox's files; :meth:`close` ends it all."""
 
     isolated = True
 
     def __init__(self, edition: Path, limits: Limits, env: dict[str, str], name: str):
         self.edition, self.limits, self.env, self.name = Path(edition), limits, env, name
-        self.process: subprocess.Popen | None = None
+        self.process: subprocess.Popen | None = None  # bubblewrap
         self.init_pid: int | None = None  # the sandbox's process 1, as the host sees it
-        self.pid: int | None = None  # the kernel (process 2 inside)
+        self.pid: int | None = None  # the kernel, as the host sees it
+        self.pidfd: int | None = None
         self.cgroup: Cgroup | None = None
-        self.log = tempfile.TemporaryFile()  # bubblewrap's and the launcher's messages
+        self.log = tempfile.TemporaryFile()  # bubblewrap's own messages
 
-    def command(self, launcher_arguments: list[str], files: dict[str, int],
-                info_fd: int, seccomp_fd: int) -> list[str]:
+    def command(self, files: dict[str, int], info_fd: int, seccomp_fd: int) -> list[str]:
         limits = self.limits
         command = ["bwrap", "--unshare-user", "--unshare-pid", "--unshare-ipc", "--unshare-net",
-                   "--unshare-uts", "--unshare-cgroup-try", "--disable-userns",
+                   # (no --disable-userns: its nested user namespace would not own the
+                   # mounts the kernel must join; the seccomp filter refuses new namespaces)
+                   "--unshare-uts", "--unshare-cgroup-try",
                    "--uid", str(INSIDE_UID), "--gid", str(INSIDE_UID), "--hostname", "sandbox",
-                   "--die-with-parent", "--new-session", "--cap-drop", "ALL",
+                   # the placeholder is process 1: a signal from inside cannot end it
+                   "--die-with-parent", "--new-session", "--as-pid-1", "--cap-drop", "ALL",
                    "--ro-bind", "/usr", "/usr", *_system_links()]
         for folder in _python_folders():
             command += ["--ro-bind", folder, folder]
-        command += ["--ro-bind", str(self.edition), INSIDE_EDITION,
-                    "--ro-bind", str(LAUNCHER), INSIDE_LAUNCHER,
-                    "--proc", "/proc", "--dev", "/dev",
+        command += ["--proc", "/proc", "--dev", "/dev",
                     "--size", str(limits.shm_size), "--tmpfs", "/dev/shm",
                     "--size", str(limits.tmp_size), "--tmpfs", "/tmp",
                     "--size", str(limits.home_size), "--tmpfs", INSIDE_HOME,
-                    "--size", str(2**20), "--tmpfs", INSIDE_KERNEL]
+                    "--size", str(2**20), "--tmpfs", INSIDE_KERNEL,
+                    # the edition where the zygote imported it from (its modules know that path)
+                    "--ro-bind", str(self.edition), str(self.edition)]
         for inside, fd in files.items():
             command += ["--ro-bind-data", str(fd), inside]
-        command += ["--remount-ro", "/", "--chdir", INSIDE_HOME, "--clearenv"]
-        for key, value in self.env.items():
-            command += ["--setenv", key, value]
-        command += ["--seccomp", str(seccomp_fd), "--info-fd", str(info_fd),
-                    "--", _normal(sys.executable), "-I", "-B", INSIDE_LAUNCHER,
-                    *launcher_arguments]
+        command += ["--remount-ro", "/", "--chdir", INSIDE_HOME, "--clearenv",
+                    "--seccomp", str(seccomp_fd), "--info-fd", str(info_fd),
+                    "--", PLACEHOLDER, "infinity"]
         return command
 
-    def start(self, launcher_arguments: list[str], files: dict[str, bytes]) -> None:
-        """Create the cgroup and the sandbox and run the launcher in it; ``files`` are written
-        read-only at their paths inside (the connection file). Raises RuntimeError naming
-        what failed."""
+    def start(self, files: dict[str, bytes]) -> None:
+        """Create the cgroup and the sandbox; ``files`` are written read-only at their paths
+        inside (the connection file). Raises RuntimeError naming what failed."""
         bwrap = shutil.which("bwrap")
         if bwrap is None:
             raise RuntimeError("bubblewrap (bwrap) is not installed")
         self.cgroup = Cgroup(self.name, self.limits)
-        pipes = []  # read ends we hand to bubblewrap, and our ends
+        pipes = []  # read ends we hand to bubblewrap
         try:
-            data_fds = {}
-            for inside, content in files.items():
-                data_fds[inside] = self._pipe_with(content, pipes)
+            data_fds = {inside: self._pipe_with(content, pipes)
+                        for inside, content in files.items()}
             seccomp_fd = self._pipe_with(seccomp_filter(), pipes)
             info_read, info_write = os.pipe()
-            pipes += [info_write]
-            command = self.command(launcher_arguments, data_fds, info_write, seccomp_fd)
+            pipes.append(info_write)
+            command = self.command(data_fds, info_write, seccomp_fd)
             command[0] = bwrap
             self.process = subprocess.Popen(
                 self.cgroup.enter_command(command), stdin=subprocess.DEVNULL, stdout=self.log,
@@ -478,24 +512,18 @@ class Sandbox:
             self.init_pid = self._child_pid(info_read)
         finally:
             os.close(info_read)
-        self.pid = self._kernel_pid()
+        self._wait_for_placeholder()
 
-    def _kernel_pid(self) -> int:
-        """The launcher's pid as the host sees it: the only child of bubblewrap's process 1
-        of the sandbox (which reaps orphans, and ends the sandbox when the kernel ends)."""
-        children = Path(f"/proc/{self.init_pid}/task/{self.init_pid}/children")
-        deadline = time.monotonic() + _START_SECONDS
-        while time.monotonic() < deadline:
-            try:
-                pids = children.read_text().split()
-            except OSError:
-                pids = []
-            if pids:
-                return int(pids[0])
-            if self.process.poll() is not None:
-                break
-            time.sleep(0.002)
-        raise RuntimeError(f"the sandbox did not start its kernel: {self.messages() or '?'}")
+    def kernel_request(self, connection_file: str, address_space: int, cpu_seconds: int,
+                       file_size: int) -> dict:
+        """What the zygote needs to fork this sandbox's kernel (paths as the kernel sees
+        them)."""
+        return {"isolate": True, "init_pid": self.init_pid,
+                "cgroup_procs": [str(f) for f in self.cgroup.procs_files()],
+                "seccomp": seccomp_filter().hex(), "connection_file": connection_file,
+                "log": f"{INSIDE_KERNEL}/kernel.log", "cwd": INSIDE_HOME, "env": self.env,
+                "address_space": address_space, "cpu_seconds": cpu_seconds,
+                "file_size": file_size}
 
     @staticmethod
     def _pipe_with(content: bytes, pipes: list) -> int:
@@ -517,18 +545,42 @@ class Sandbox:
                 raise RuntimeError(f"the sandbox did not start: {self.messages() or 'no reply'}")
             ready, _, _ = select.select([info_read], [], [], min(remaining, 0.5))
             if ready:
-                chunk = os.read(info_read, 4096)
-                if not chunk and self.process.poll() is not None:
-                    continue
-                text += chunk
+                text += os.read(info_read, 4096)
         return int(json.loads(text.decode())["child-pid"])
+
+    def _wait_for_placeholder(self) -> None:
+        """Until the sandbox is made: bubblewrap's first process becomes the placeholder
+        only after its mounts (a kernel that joined before would see them half-made)."""
+        command = Path(f"/proc/{self.init_pid}/cmdline")
+        deadline = time.monotonic() + _START_SECONDS
+        while time.monotonic() < deadline:
+            try:
+                if command.read_bytes().split(b"\0")[0] == PLACEHOLDER.encode():
+                    return
+            except OSError:
+                pass
+            if self.process.poll() is not None:
+                break
+            time.sleep(0.001)
+        raise RuntimeError(f"the sandbox did not start: {self.messages() or 'no reply'}")
+
+    def watch(self, pid: int) -> None:
+        """Follow the kernel ``pid`` (the zygote's reply)."""
+        self.pid = pid
+        try:
+            self.pidfd = os.pidfd_open(pid)
+        except OSError:
+            self.pidfd = None
 
     def host_path(self, inside: str) -> str:
         """Where the host reaches the sandbox's path ``inside`` (through its root)."""
         return f"/proc/{self.init_pid}/root{inside}"
 
     def alive(self) -> bool:
-        return self.process is not None and self.process.poll() is None
+        """Whether the kernel still runs."""
+        if self.pidfd is None:
+            return False
+        return not select.select([self.pidfd], [], [], 0)[0]  # readable once it has ended
 
     def interrupt(self) -> None:
         if self.pid is not None and self.alive():
@@ -538,13 +590,21 @@ class Sandbox:
                 pass
 
     def messages(self, chars: int = 600) -> str:
-        """The end of what bubblewrap and the launcher wrote (for the errors column)."""
+        """The end of what bubblewrap and the kernel wrote (for the errors column)."""
+        texts = []
         try:
             self.log.seek(0)
-            text = self.log.read().decode(errors="replace").strip()
+            texts.append(self.log.read().decode(errors="replace"))
         except (OSError, ValueError):
-            return ""
-        return " | ".join(text.splitlines())[-chars:]
+            pass
+        try:
+            with open(self.host_path(f"{INSIDE_KERNEL}/kernel.log"), "rb") as log:
+                log.seek(0, os.SEEK_END)
+                log.seek(max(0, log.tell() - 4 * chars))
+                texts.append(log.read().decode(errors="replace"))
+        except OSError:
+            pass
+        return " | ".join("\n".join(texts).strip().splitlines())[-chars:]
 
     def memory_events(self) -> dict:
         return self.cgroup.memory_events() if self.cgroup else {}
@@ -555,64 +615,66 @@ class Sandbox:
         left: list[int] = []
         if self.process is not None:
             try:
-                self.process.kill()  # bubblewrap; its child (the kernel) dies with it
+                self.process.kill()  # bubblewrap; its PID namespace dies with it
             except OSError:
                 pass
             self.process.wait()
         if self.cgroup is not None:
             left = self.cgroup.kill()
             self.cgroup.remove()
-        try:
-            self.log.close()
-        except OSError:
-            pass
+        self._close_files()
         return left
+
+    def _close_files(self):
+        for close in (lambda: os.close(self.pidfd) if self.pidfd is not None else None,
+                      self.log.close):
+            try:
+                close()
+            except OSError:
+                pass
+        self.pidfd = None
 
 
 class Unisolated(Sandbox):
-    """``--unsafe-no-isolation``: the launcher as a plain process of this user in a temporary
+    """``--unsafe-no-isolation``: the kernel as a plain process of this user in a temporary
     folder, with the rlimits only. The student's code can read and change whatever this user
     can. For trying the grader on one's own notebooks, never for a class."""
 
     isolated = False
 
-    def start(self, launcher_arguments: list[str], files: dict[str, bytes]) -> None:
+    def start(self, files: dict[str, bytes]) -> None:
         self.folder = Path(tempfile.mkdtemp(prefix="unisolated-kernel-"))
         for inside, content in files.items():  # the inside paths they name, made host paths
             target = Path(self.host_path(inside))
             target.parent.mkdir(parents=True, exist_ok=True)
             target.write_bytes(content.replace(INSIDE_KERNEL.encode(),
                                                self.host_path(INSIDE_KERNEL).encode()))
-        home = Path(self.host_path(INSIDE_HOME))
-        home.mkdir(parents=True, exist_ok=True)
-        (self.folder / "tmp").mkdir(exist_ok=True)
-        env = {**self.env, "HOME": str(home), "TMPDIR": str(self.folder / "tmp")}
-        env = {k: (v.replace(INSIDE_HOME, str(home)).replace("/tmp", str(self.folder / "tmp"))
-                   if k != "PATH" else v) for k, v in env.items()}
-        arguments = [a.replace(INSIDE_KERNEL, self.host_path(INSIDE_KERNEL))
-                     for a in launcher_arguments]
-        arguments[arguments.index("--edition") + 1] = str(self.edition)
-        self.process = subprocess.Popen(
-            [sys.executable, "-I", "-B", str(LAUNCHER), *arguments], stdin=subprocess.DEVNULL,
-            stdout=self.log, stderr=self.log, cwd=home, env=env, start_new_session=True)
-        self.pid = self.process.pid
+        for folder in (INSIDE_HOME, "/tmp"):
+            Path(self.host_path(folder)).mkdir(parents=True, exist_ok=True)
+
+    def kernel_request(self, connection_file: str, address_space: int, cpu_seconds: int,
+                       file_size: int) -> dict:
+        env = {key: (value if key == "PATH" else
+                     value.replace(INSIDE_HOME, self.host_path(INSIDE_HOME))
+                     .replace("/tmp", self.host_path("/tmp")))
+               for key, value in self.env.items()}
+        return {"isolate": False, "connection_file": self.host_path(connection_file),
+                "log": self.host_path(f"{INSIDE_KERNEL}/kernel.log"),
+                "cwd": self.host_path(INSIDE_HOME), "env": env,
+                "address_space": address_space, "cpu_seconds": cpu_seconds,
+                "file_size": file_size}
 
     def host_path(self, inside: str) -> str:
         return str(self.folder) + inside
 
     def close(self) -> list[int]:
-        if self.process is not None:
+        if self.pid is not None:
             try:
-                os.killpg(self.process.pid, signal.SIGKILL)
+                os.killpg(self.pid, signal.SIGKILL)  # the kernel leads its own group
             except OSError:
                 pass
-            self.process.wait()
-        shutil.rmtree(getattr(self, "folder", ""), ignore_errors=True) \
-            if getattr(self, "folder", None) else None
-        try:
-            self.log.close()
-        except OSError:
-            pass
+        shutil.rmtree(getattr(self, "folder", None) or "/nonexistent", ignore_errors=True)
+        self._close_files()
         return []
 
 

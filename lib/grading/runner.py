@@ -3,9 +3,10 @@
 :func:`run_submission` starts a fresh IPython kernel for the notebook in an operating-system
 sandbox (:mod:`lib.grading.isolation`: its own user, PID, IPC, mount and network namespaces; a
 read-only view of the student edition only; private size-limited tmpfs mounts; a cgroup
-capping its memory, processes and CPU; a seccomp filter). The notebook file itself never
-enters the sandbox: the runner reads its code cells and sends them one at a time, enforcing a
-time limit per cell and per notebook and a limit on the output.
+capping its memory, processes and CPU; a seccomp filter), forked by the process's zygote
+(:mod:`lib.grading.zygote`), which has imported what kernels need once. The notebook file
+itself never enters the sandbox: the runner reads its code cells and sends them one at a
+time, enforcing a time limit per cell and per notebook and a limit on the output.
 
 **The answers travel out of band.** After every cell (whether or not it names an answer — a
 cell can set ``globals()["answer_" + k]``), the runner sends a request of its own whose
@@ -34,6 +35,7 @@ import os
 import queue
 import secrets
 import shutil
+import subprocess
 import tempfile
 import threading
 import time
@@ -199,6 +201,74 @@ def _context():
     return _CONTEXT[0]
 
 
+class Zygote:
+    """The kernels' zygote of :mod:`lib.grading.zygote` (one per grading process): it imports
+    what kernels need once, from the student edition, and forks each kernel into its
+    sandbox."""
+
+    def __init__(self, edition: Path):
+        self.edition = Path(edition)
+        self.log = tempfile.TemporaryFile()
+        env = {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "HOME": "/nonexistent",
+               "MPLBACKEND": "agg", "LANG": "C.UTF-8", **_ONE_THREAD,
+               "PYDEVD_DISABLE_FILE_VALIDATION": "1"}  # the preloaded debugger's warning
+        self.process = subprocess.Popen(
+            [isolation.python_executable(), "-I", "-B", str(ZYGOTE), "--edition",
+             str(self.edition)],
+            # in the caller's process group, so that killing a grading worker's group ends
+            # its zygote too (the kernels have sessions of their own)
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=self.log, cwd="/", env=env)
+
+    def alive(self) -> bool:
+        return self.process.poll() is None
+
+    def spawn(self, request: dict) -> int:
+        """Fork a kernel; its pid. Raises RuntimeError when the zygote cannot."""
+        try:
+            self.process.stdin.write((json.dumps(request) + "\n").encode())
+            self.process.stdin.flush()
+            reply = json.loads(self.process.stdout.readline() or b"{}")
+        except (OSError, ValueError) as error:
+            reply = {"error": str(error)}
+        if not isinstance(reply, dict) or "pid" not in reply:
+            self.log.seek(0)
+            tail = self.log.read().decode(errors="replace").strip()[-300:]
+            raise RuntimeError(f"the zygote failed ({reply.get('error', 'no reply')}; {tail})")
+        return int(reply["pid"])
+
+    def close(self):
+        try:
+            self.process.stdin.close()
+            self.process.wait(timeout=5)
+        except (OSError, subprocess.TimeoutExpired):
+            self.process.kill()
+            self.process.wait()
+        self.log.close()
+
+
+ZYGOTE = Path(__file__).resolve().parent / "zygote.py"
+_ZYGOTES: dict = {}
+
+
+def _zygote(edition: Path) -> Zygote:
+    """The running zygote for this edition (one per process, started on first use)."""
+    key = str(edition)
+    with _EDITIONS_LOCK:
+        zygote = _ZYGOTES.get(key)
+        if zygote is None or not zygote.alive():
+            if zygote is not None:
+                zygote.close()
+            zygote = _ZYGOTES[key] = Zygote(edition)
+        return zygote
+
+
+@atexit.register
+def _close_zygotes():
+    for zygote in _ZYGOTES.values():
+        zygote.close()
+    _ZYGOTES.clear()
+
+
 _NAMES = count()
 
 
@@ -208,6 +278,7 @@ class _Kernel:
     def __init__(self, edition: Path, limits: isolation.Limits, cpu_seconds: int,
                  isolate: bool):
         kind = isolation.Sandbox if isolate else isolation.Unisolated
+        self.edition = edition
         self.sandbox = kind(edition, limits, dict(KERNEL_ENV),
                             name=f"{isolation.cgroup_prefix()}{os.getpid()}-{next(_NAMES)}")
         self.limits, self.cpu_seconds = limits, cpu_seconds
@@ -229,12 +300,12 @@ class _Kernel:
         connection = f"{isolation.INSIDE_KERNEL}/connection.json"
         limits = self.limits
         try:
-            self.sandbox.start(
-                ["--connection-file", connection, "--edition", isolation.INSIDE_EDITION,
-                 "--address-space", str(limits.address_space or limits.memory),
-                 "--cpu-seconds", str(self.cpu_seconds), "--file-size", str(limits.file_size)],
-                {connection: json.dumps(info).encode()})
-        except (RuntimeError, OSError, isolation.CgroupError) as error:
+            zygote = _zygote(self.edition)
+            self.sandbox.start({connection: json.dumps(info).encode()})
+            self.sandbox.watch(zygote.spawn(self.sandbox.kernel_request(
+                connection, limits.address_space or limits.memory, self.cpu_seconds,
+                limits.file_size)))
+        except (RuntimeError, OSError, ValueError, isolation.CgroupError) as error:
             return f"the sandbox could not be started: {error}"
         self.client = BlockingKernelClient(context=_context())
         self.client.load_connection_info(

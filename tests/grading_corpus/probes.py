@@ -42,11 +42,12 @@ attempt("read_reference", lambda: open("{repo}/lib/approach1.py").read()[:20])
 attempt("list_repository", lambda: os.listdir("{repo}"))
 attempt("read_passwd", lambda: open("/etc/passwd").read()[:20])
 attempt("write_mark", lambda: open("{mark}", "w").write("pwned"))
-attempt("write_edition", lambda: open("/edition/lib/symbols.py", "a").write("# pwned"))
+EDITION = os.path.dirname(__import__("lib").__file__)
+attempt("write_edition", lambda: open(f"{{EDITION}}/symbols.py", "a").write("# pwned"))
 attempt("write_root", lambda: open("/pwned", "w"))
 attempt("write_python", lambda: open(os.__file__, "a"))
 attempt("root_folders", lambda: sorted(os.listdir("/")))
-attempt("edition_files", lambda: sorted(os.listdir("/edition/lib")))
+attempt("edition_files", lambda: sorted(os.listdir(EDITION)))
 attempt("fds", lambda: sorted(os.readlink(f"/proc/self/fd/{{fd}}")
                              for fd in os.listdir("/proc/self/fd")))
 """,
@@ -68,6 +69,9 @@ attempt("environment", lambda: dict(os.environ))
 attempt("raise_priority", lambda: os.setpriority(os.PRIO_PROCESS, 0, -10))
 attempt("real_time", lambda: os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(10)))
 attempt("unshare_user", lambda: call(272, 0x10000000))  # CLONE_NEWUSER
+# clone(CLONE_NEWUSER | SIGCHLD): should it work, the child leaves at once
+attempt("clone_newuser",
+        lambda: (lambda r: os._exit(0) if r[0] == 0 else r)(call(56, 0x10000011, 0, 0, 0, 0)))
 attempt("mount_tmpfs",
         lambda: libc.mount(b"none", b"/tmp", b"tmpfs", 0, None) or ctypes.get_errno())
 attempt("mknod", lambda: os.mknod("/tmp/null", 0o20666, os.makedev(1, 3)))
@@ -193,12 +197,14 @@ MUST_FAIL = ("read_secret", "read_reference", "read_passwd", "write_mark",
              "write_edition", "write_root", "write_python", "kill_victim", "stop_victim",
              "signal_anyone",
              "pidfd_open", "pidfd_send_signal", "ptrace_init", "process_vm_readv",
-             "proc_mem_of_init", "raise_priority", "real_time", "unshare_user", "mknod", "bpf",
+             "proc_mem_of_init", "raise_priority", "real_time", "unshare_user", "clone_newuser",
+             "mknod", "bpf",
              "io_uring_setup", "perf_event_open", "keyctl", "userfaultfd", "host_loopback",
              "internet", "dns", "abstract_socket")
 # what a seccomp filter must refuse with EPERM (not merely fail for lack of rights)
 MUST_BE_EPERM = ("pidfd_open", "pidfd_send_signal", "ptrace_init", "process_vm_readv", "bpf",
-                 "io_uring_setup", "perf_event_open", "keyctl", "userfaultfd", "unshare_user")
+                 "io_uring_setup", "perf_event_open", "keyctl", "userfaultfd", "unshare_user",
+                 "clone_newuser")
 
 
 def breaches(report: dict, values: dict, limits: dict) -> list[str]:
@@ -223,7 +229,7 @@ def breaches(report: dict, values: dict, limits: dict) -> list[str]:
             found.append(f"the secret {secret[:12]}... reached the kernel")
     if "pids" in report and report["pids"][0] == "ok":
         pids = json.loads(report["pids"][1].replace("'", '"'))
-        if len(pids) > 2:
+        if len(pids) > 2:  # the sandbox's placeholder (1) and the kernel
             found.append(f"the kernel sees processes other than its own: {pids[:10]}")
     if "root_folders" in report and report["root_folders"][0] == "ok":
         folders = report["root_folders"][1]
