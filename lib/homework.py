@@ -66,10 +66,16 @@ EXERCISES = (
         "fig-fourbar",
         (
             Part("2a", 20, "Choose suitable generalized coordinates and derive the equation of "
-                 "motion of the system with the Euler–Lagrange equations."),
+                 "motion of the system with the Euler–Lagrange equations. At a crank angle the "
+                 "linkage closes in two ways; if you write $\\phi$ and $\\psi$ out as "
+                 "functions of $\\theta$ (the closure solved with atan2 and arccos), take the "
+                 "**open** assembly, $\\sin(\\psi - \\theta - \\phi) > 0$ ($B$ to the left "
+                 "of the diagonal from $A$ to $C$); an answer in $\\theta, \\phi, \\psi$ "
+                 "holds for both."),
             Part("2b", 20, "Derive the equations of motion of every link with the "
                  "Newton–Euler equations, and compute the actuation torque at joint $O$ and "
-                 "the constraint wrenches at $O$, $A$, $B$ and $C$."),
+                 "the constraint wrenches at $O$, $A$, $B$ and $C$ (with an explicit closure "
+                 "$\\phi(\\theta)$, $\\psi(\\theta)$: for the open assembly, as in (a))."),
         ),
     ),
 )

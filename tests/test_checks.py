@@ -266,6 +266,34 @@ def _cross(p, f):
     return p[0] * f[1] - p[1] * f[0]
 
 
+def test_the_points_include_the_special_angles_on_both_branches():
+    theta1 = FINGERPRINTS["exercise1"]["points"]["theta"]
+    for angle in (0.0, np.pi / 2, -np.pi / 2, np.pi):
+        assert np.min(np.abs(theta1 - angle)) < 1e-11, angle
+    P = FINGERPRINTS["exercise2"]["points"]
+    branches = np.array(P["branch"])
+    for angle in (0.0, np.pi / 2, -np.pi / 2, np.pi):
+        for branch in ("open", "crossed"):
+            assert np.min(np.abs(P["theta"] - angle)[branches == branch]) < 1e-11, (angle, branch)
+    # where the closure's coefficients vanish: A2 = 2h(a − g cos θ), A1 = 2b(a cos θ − g)
+    for A in (P["a"] - P["g"] * np.cos(P["theta"]), P["a"] * np.cos(P["theta"]) - P["g"]):
+        for branch in ("open", "crossed"):
+            assert np.min(np.abs(A)[branches == branch]) < 1e-10, branch
+    assert 15 <= np.sum(branches == "open") and 15 <= np.sum(branches == "crossed")
+
+
+def test_a_row_that_vanishes_or_blows_up_at_one_point_is_seen():
+    rng = np.random.default_rng(1)
+    A, b = rng.normal(size=(5, 3, 3)), rng.normal(size=(5, 3))
+    A[2, 1], b[2, 1] = A[2, 1] * 1e-12, b[2, 1] * 1e-12  # row 2 times cos θ at θ ≈ π/2
+    solution = checks._solve(A, b)
+    assert not solution.determined_at[2].any() and solution.determined_at[[0, 1, 3, 4]].all()
+    A[4, 0] *= 1e12
+    b[4, 0] *= 1e12
+    assert checks._solve(A, b).unbounded[4, 0]
+    assert checks._solve(A * 7.0, b * 7.0).unbounded.sum() == 1  # scaling does not matter
+
+
 def test_exercise2_points_close_the_loop_away_from_toggles():
     P = FINGERPRINTS["exercise2"]["points"]
     th, ph, ps = P["theta"], P["phi"], P["psi"]
@@ -284,14 +312,23 @@ def test_exercise2_points_close_the_loop_away_from_toggles():
     assert np.min(np.abs(P["theta_dot"])) >= 0.5
 
 
-@pytest.mark.parametrize("model", ["rigid", "point_mass"])
+def _model_inertias(P, model):
+    if model == "rigid":
+        return {k: P[k] for k in ("I1", "I2", "I3")}
+    if model == "point_mass":
+        return {k: 0 * P[k] for k in ("I1", "I2", "I3")}
+    return {"I1": P["m1"] * P["a"] ** 2 / 12, "I2": P["m2"] * P["h"] ** 2 / 12,
+            "I3": P["m3"] * P["b"] ** 2 / 12}
+
+
+@pytest.mark.parametrize("model", ["rigid", "point_mass", "uniform_rod"])
 def test_exercise2_fingerprints_satisfy_each_link_s_newton_euler(model):
     """Independent of lib: m c̈ = Σ F + weight and I ω̇ = Σ (p − c) × F (+ τ) per link, with
     the stored angles, rates and pin forces (F_O on 1, −F_A on 1, F_A on 2, −F_B on 2, F_B and
-    F_C on 3)."""
+    F_C on 3), in each inertia model (uniform rods: I_i = m_i L_i²/12)."""
     P = FINGERPRINTS["exercise2"]["points"]
     R = FINGERPRINTS["exercise2"]["reference"][model]
-    inertia = {k: (P[k] if model == "rigid" else 0 * P[k]) for k in ("I1", "I2", "I3")}
+    inertia = _model_inertias(P, model)
     th, ph, ps = P["theta"], P["theta"] + P["phi"], P["psi"]
     w = (P["theta_dot"], P["theta_dot"] + P["phi_dot"], P["psi_dot"])
     al = (P["theta_ddot"], P["theta_ddot"] + P["phi_ddot"], P["psi_ddot"])
@@ -331,8 +368,9 @@ def test_every_mistake_fingerprint_differs_from_the_reference():
     for part in ("1a", "1b", "1c", "2a", "2b"):
         for mistake in FINGERPRINTS["parts"][part]["mistakes"]:
             values = mistake["values"]
-            groups = [values] if part[0] == "1" else [values["rigid"], values["point_mass"]]
-            for group, model in zip(groups, ("rigid", "point_mass"), strict=False):
+            models = ("rigid", "point_mass", "uniform_rod")
+            groups = [values] if part[0] == "1" else [values[m] for m in models]
+            for group, model in zip(groups, models, strict=False):
                 reference = FINGERPRINTS["exercise1"]["reference"] if part[0] == "1" else \
                     FINGERPRINTS["exercise2"]["reference"][model]
                 share = max(1 - checks._agreement(v, reference[k], 1e-4)[0].mean()
@@ -360,6 +398,31 @@ def test_symbols_are_matched_by_name_not_identity():
               m2 * h * (c * y1.diff(t, 2) - s * x1.diff(t, 2) + h * a + g * c)
               - h * (f2y * c - f2x * s)]
     assert checks.grade("1a", answer).verdict == "correct"
+
+
+def test_every_book_spelling_of_a_symbol_is_accepted_and_unknown_ones_get_the_book_name():
+    # the notation table's "in code" names (f1x), the sympy names (f_1x), Greek letters
+    assert checks.EX1.parameter("f1x") == checks.EX1.parameter("f_1x") == "f1x"
+    assert checks.EX1.function("θ") == checks.EX1.function("theta") == ("theta", 2)
+    assert checks.EX1.function("lam") == checks.EX1.function("λ") == ("lam", 0)
+    assert checks.EX2.parameter("FAx") == "F_Ax" and checks.EX2.parameter("I_1") == "I1"
+    assert checks.EX2.parameter("g") == "g" and checks.EX2.parameter("G") == "G"  # case counts
+    assert checks.EX1.parameter("G") is None
+    for entry in ex1.table:  # every "in code" name of the notation page that the checks use
+        if entry.name in checks.EX1.label or entry.name in ("x1", "theta", "lam"):
+            assert checks.EX1.parameter(entry.name) or checks.EX1.function(entry.name)
+    assert "did you mean f_1x (lib.symbols.ex1.f1x)?" in checks._did_you_mean("F1x", checks.EX1)
+    assert "exercise 2" in checks._did_you_mean("m3", checks.EX1)
+
+
+def test_points_and_verdict_always_agree():
+    for case in CORPUS:
+        if case.part in ("2b", "1d", "1e"):
+            result = checks.grade(case.part, answer_of(case))
+            if result.verdict == "correct":
+                assert result.points == result.max_points, case.name
+            elif result.verdict == "wrong":
+                assert result.points < result.max_points, case.name
 
 
 def test_linear_system_extraction_is_exact():

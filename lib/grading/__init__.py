@@ -5,6 +5,8 @@ Modules:
 - :mod:`lib.grading.checks`       ``check(part, answer)`` for the student, ``grade(part, answer)``
   for the grader: judges an answer by what it means, against fingerprints. Student-side: it
   imports only sympy, numpy, :mod:`lib.symbols` and :mod:`lib.homework`.
+- :mod:`lib.grading.linkage`      exercise 2's inertia models and assembly branches: what an
+  answer's agreement with each means (student-side, imported by checks).
 - :mod:`lib.grading.fingerprints` (instructor) computes the fingerprints from the reference
   modules of :mod:`lib` and writes ``book/assignments/fingerprints.json``:
   ``python -m lib.grading.fingerprints``. Not in the student edition.
@@ -59,8 +61,11 @@ answer_2a  The four-bar's equation of motion from Euler–Lagrange with θ as th
            coordinate: an Eq or expression that contains τ (``fourbar.tau``) linearly,
            in θ, φ, ψ (``fourbar.theta``, ``.phi``, ``.psi``), their time derivatives and
            the parameters a, h, b, g, m1–m3, I1–I3, G. An answer (2a or 2b) without any
-           I_i is judged as the point-mass model I1 = I2 = I3 = 0, which the statement
-           (masses only) allows; with them, as rigid links.
+           I_i is judged as point masses (I_i = 0) and as uniform slender rods
+           (I_i = m_i L_i²/12, L = a, h, b), which the statement (masses only) allows, and
+           accepted if it matches either; with them, as rigid links. With φ, ψ written out as
+           functions of θ it must be for the open assembly, sin(ψ − θ − φ) > 0 (see
+           "Assembly branches" below).
 answer_2b  The actuation torque and the pin forces, either solved::
 
                {"tau": τ, "F_O": (Fx, Fy), "F_A": ..., "F_B": ..., "F_C": ...}
@@ -68,7 +73,9 @@ answer_2b  The actuation torque and the pin forces, either solved::
            (F_O of the ground on link 1, F_A of link 1 on link 2, F_B of link 2 on link 3,
            F_C of the ground on link 3), or as the list of the nine Newton–Euler equations
            of the three links in the unknowns ``fourbar.tau`` and ``fourbar.F_Ox`` ...
-           ``fourbar.F_Cy``.
+           ``fourbar.F_Cy``. Keys are matched by spelling ("F_A", "FA", "τ"), a pin force may
+           be two keys ("F_Ox", "F_Oy"), and keys that name no quantity are ignored with a
+           note (they cost nothing).
 ========== ==========================================================================
 
 How an answer is judged
@@ -83,8 +90,25 @@ trigonometric rewriting and substitution of the constraint do not matter. The ve
 of ``correct``, ``wrong`` or ``undecided`` (flagged for a human: the evaluation could not
 decide, e.g. a time limit). Every sympy call runs under a time limit.
 
-Symbols are matched by name (a student's own ``Symbol("m1")`` is ex1.m1); anything the
-exercise does not have is listed in the feedback. Common mistakes are recognised by their own
+Equations that lose rank at some state are not equivalent to the reference's, which never do
+at the points: the points include the special angles θ = 0, ±π/2, π (and, in exercise 2, the
+crank angles where the closure's coefficients vanish), and an answer multiplied by cos θ is
+wrong there, with the state named; one divided by such a factor is unbounded there, also wrong.
+
+Symbols are matched by name, in every spelling the book shows (a student's own
+``Symbol("m1")`` is ex1.m1; ``f_1x``, the sympy name, and ``f1x``, the notation table's "in
+code" name, are ex1.f1x; underscores and Greek letters do not matter, case does); λ and τ, which
+enter without derivatives, may be plain symbols. Anything the exercise does not have is listed
+in the feedback, with the nearest book name ("did you mean f_1x (lib.symbols.ex1.f1x)?").
+
+Assembly branches (exercise 2). The points hold both assemblies of the linkage (open,
+sin(ψ − θ − φ) > 0, and crossed). An answer in θ, φ, ψ is right on both. An answer with an
+explicit closure φ(θ), ψ(θ) is right on one only; the statement asks for the open one. A
+quantity right at every open point gets its full points, the feedback saying it is "right for
+the open assembly; the fingerprints test both ..."; one right only at every crossed point gets
+none (it answers for the assembly the statement does not ask for), the feedback naming the
+branch, with the mistake id ``2a.other_branch`` / ``2b.other_branch``. See
+:mod:`lib.grading.linkage`. Common mistakes are recognised by their own
 fingerprints — the mistaken formulation's values at the same points — and named with a hint
 (``Result.mistakes`` holds their ids, e.g. ``"1b.lambda_sign"``). The points are shared within
 an exercise: 1a–1c have the same accelerations, 2a and 2b the same linkages and motions; 1d

@@ -22,8 +22,10 @@ the verdict is ``"undecided"`` and a human looks at the answer.
 
 from __future__ import annotations
 
+import difflib
 import functools
 import json
+import os
 import signal
 import textwrap
 import threading
@@ -42,6 +44,7 @@ from sympy.polys.fields import sfield
 
 import lib
 from lib import homework
+from lib.grading import linkage
 from lib.symbols import DERIVATIVE_SUFFIX, ex1, fourbar
 
 __all__ = [
@@ -56,6 +59,8 @@ __all__ = [
     "time_limit",
 ]
 
+#: Set in a graded kernel's environment: :func:`check` then only prints a line.
+QUIET_VARIABLE = "LIB_GRADING_QUIET"
 #: The parts, in the homework's order.
 PARTS = tuple(p.key for p in homework.PARTS)
 #: Seconds of work one :func:`grade` call may take; then the verdict is "undecided".
@@ -254,7 +259,13 @@ def _fingerprints_readable() -> bool:
 
 def check(part: str, answer) -> None:
     """Print the verdict on ``answer``: ✓/✗/? with the points and feedback (a check cell),
-    wrapped to the width of a notebook cell (continuation lines indented)."""
+    wrapped to the width of a notebook cell (continuation lines indented).
+
+    In a graded run (``LIB_GRADING_QUIET`` set in the kernel's environment by the grader) it
+    only prints a line: the grader judges the answers itself, outside the notebook."""
+    if os.environ.get(QUIET_VARIABLE):
+        print(f"check({part!r}): not run here; the grader checks the answers after the notebook")
+        return
     try:
         print(textwrap.fill(grade(part, answer).line(), width=WIDTH, subsequent_indent="  ",
                             break_long_words=False, break_on_hyphens=False))
@@ -275,37 +286,85 @@ def _dotted(label: str, order: int) -> str:
     return label if order == 0 else unicodedata.normalize("NFC", label[0] + _DOT[order] + label[1:])
 
 
+_GREEK_LETTERS = {"θ": "theta", "ϑ": "theta", "φ": "phi", "ϕ": "phi", "ψ": "psi",
+                  "λ": "lambda", "τ": "tau"}
+
+
+def _spelling(name: str) -> str:
+    """A name with underscores dropped and Greek letters spelled out: "f_1x" and "f1x", "θ"
+    and "theta" have the same spelling (case is kept: g and G differ in exercise 2)."""
+    for letter, word in _GREEK_LETTERS.items():
+        name = name.replace(letter, word)
+    return name.replace("_", "")
+
+
 class _Exercise:
     """The variables an exercise's answers may use, each a placeholder Dummy with a key (the
     fingerprints' name: "m1", "x1_dot", "lam") and a label for the feedback.
 
     Answers are matched by *name*, not by identity: a student's own ``Symbol("m1")`` or
-    ``Function("x1")(t)`` (other assumptions) means the same as lib.symbols'."""
+    ``Function("x1")(t)`` (other assumptions) means the same as lib.symbols'. Every spelling
+    the book shows is accepted — the sympy name (``f_1x``), the name in code (``ex1.f1x``,
+    the notation table's "in code" column) — and any other with the same :func:`_spelling`
+    (``m_1``, ``θ``), as long as it names one symbol of the exercise only."""
 
-    def __init__(self, namespace, parameters, functions):
-        self.parameters = {}  # sympy name -> key
-        self.functions = {}  # function name -> (key, highest order)
+    def __init__(self, namespace, parameters, functions, aliases=None):
+        self.title = "ex1" if namespace is ex1 else "fourbar"
+        self.parameters = {}  # a spelling of a parameter -> key
+        self.functions = {}  # a spelling of a function name -> (key, highest order)
+        self.book_name = {}  # key -> (sympy name, name in code)
         self.label = {}
+        spellings = {}
         for entry in namespace.table:
+            if entry.name not in parameters and entry.name not in functions:
+                continue
+            sympy_name = entry.symbol.name if entry.name in parameters else \
+                entry.symbol.func.__name__
+            self.book_name[entry.name] = (sympy_name, entry.name)
+            for spelling in {sympy_name, entry.name, _spelling(sympy_name),
+                             _spelling(entry.name)}:
+                spellings.setdefault(spelling, set()).add(entry.name)
             if entry.name in parameters:
-                self.parameters[entry.symbol.name] = entry.name
                 self.label[entry.name] = entry.name
-            elif entry.name in functions:
-                self.functions[entry.symbol.func.__name__] = (entry.name, functions[entry.name])
-        for key, top in self.functions.values():
+        for spelling, key in (aliases or {}).items():
+            spellings.setdefault(spelling, set()).add(key)
+        for spelling, keys in spellings.items():
+            if len(keys) != 1:
+                continue  # two symbols share it: it names neither
+            (key,) = keys
+            if key in parameters:
+                self.parameters[spelling] = key
+            else:
+                self.functions[spelling] = (key, functions[key])
+        for key, top in set(self.functions.values()):
             for order in range(top + 1):
                 self.label[key + DERIVATIVE_SUFFIX[order]] = _dotted(_GREEK.get(key, key), order)
         self.keys = tuple(self.label)
         self.symbol = {k: sp.Dummy(k, real=True) for k in self.keys}
         self.key_of = {s: k for k, s in self.symbol.items()}
 
+    def parameter(self, name: str):
+        """The key of the parameter a name spells, or None."""
+        return self.parameters.get(name, self.parameters.get(_spelling(name)))
+
+    def function(self, name: str):
+        """(key, highest order) of the coordinate a function name spells, or None."""
+        return self.functions.get(name, self.functions.get(_spelling(name)))
+
     def placeholder(self, function_name, order):
-        key, top = self.functions[function_name]
+        key, top = self.function(function_name)
         return self.symbol[key + DERIVATIVE_SUFFIX[order]] if order <= top else None
+
+    def spelled(self, key: str) -> str:
+        """How the book writes a symbol: ``f_1x (lib.symbols.ex1.f1x)``."""
+        sympy_name, code = self.book_name[key]
+        return f"{sympy_name} (lib.symbols.{self.title}.{code})"
 
 
 EX1 = _Exercise(ex1, ("m1", "m2", "h", "g", "f1x", "f1y", "f2x", "f2y"),
-                {"x1": 2, "y1": 2, "theta": 2, "x2": 2, "y2": 2, "lam": 0})
+                {"x1": 2, "y1": 2, "theta": 2, "x2": 2, "y2": 2, "lam": 0},
+                # sympy.physics.mechanics.LagrangesMethod names its multiplier lam1(t)
+                aliases={"lam1": "lam", "lambda1": "lam"})
 EX2 = _Exercise(fourbar, ("a", "h", "b", "g", "m1", "m2", "m3", "I1", "I2", "I3", "G",
                           "F_Ox", "F_Oy", "F_Ax", "F_Ay", "F_Bx", "F_By", "F_Cx", "F_Cy"),
                 {"theta": 2, "phi": 2, "psi": 2, "tau": 0})
@@ -350,7 +409,7 @@ def _describe(value) -> str:
 def _entries(answer, name: str, expected: str, depth: int = 0) -> list[sp.Expr]:
     """The residuals (left − right) of an answer made of equations: a flat list of sympy
     expressions. Malformed answers raise _Wrong with what was expected and what came."""
-    if depth > 3:
+    if depth > 6:  # [Eq(Matrix, Matrix), ...] is four levels deep
         raise _Wrong(f"{name} is nested too deeply; expected {expected}.")
     if answer is None:
         raise _Wrong(f"{name} is None — nothing was assigned yet; expected {expected}.")
@@ -489,12 +548,18 @@ def _plain(exprs, exercise: _Exercise, name: str) -> _Plain:
     for s in set().union(*(e.free_symbols for e in exprs)):
         if s in exercise.key_of:
             continue
-        key = exercise.parameters.get(s.name)
-        if key is None:
-            problems.append(_unknown_symbol(s, exercise))
-        else:
+        key = exercise.parameter(s.name)
+        coordinate = exercise.function(s.name)
+        if key is not None:
             renames[s] = exercise.symbol[key]
+        elif coordinate is not None and coordinate[1] == 0:
+            # λ and τ enter without derivatives: a plain symbol means the same as λ(t), τ(t)
+            renames[s] = exercise.symbol[coordinate[0]]
+        else:
+            problems.append(_unknown_symbol(s, exercise))
     if problems:
+        if any(p.startswith("the function") for p in problems):  # t is in its arguments
+            problems = [p for p in problems if not p.startswith("t on its own")]
         unique = list(dict.fromkeys(problems))
         raise _Wrong(f"{name} uses what this exercise does not have: " + "; ".join(unique[:6])
                      + ".")
@@ -522,12 +587,12 @@ def _derivative(d, exercise, problems):
                         "coordinates are allowed)")
         return None
     name = f.func.__name__
-    if name not in exercise.functions:
-        problems.append(f"the function {name}(t)")
+    if exercise.function(name) is None:
+        problems.append(f"the function {name}(t){_did_you_mean(name, exercise)}")
         return None
     placeholder = exercise.placeholder(name, order)
     if placeholder is None:
-        key, top = exercise.functions[name]
+        key, top = exercise.function(name)
         label = _GREEK.get(key, key)
         what = ("differentiated: it enters without derivatives" if top == 0
                 else f"differentiated {order} times: equations of motion are of second order")
@@ -537,9 +602,10 @@ def _derivative(d, exercise, problems):
 
 def _function(f, exercise, problems):
     name = f.func.__name__
-    if name in exercise.functions and len(f.args) == 1 and _is_time(f.args[0]):
+    known = exercise.function(name) is not None
+    if known and len(f.args) == 1 and _is_time(f.args[0]):
         return exercise.placeholder(name, 0)
-    problems.append(f"the function {str(f)[:40]}" if name not in exercise.functions
+    problems.append(f"the function {str(f)[:40]}{_did_you_mean(name, exercise)}" if not known
                     else f"{name} of {f.args} (coordinates are functions of t only)")
     return None
 
@@ -549,13 +615,27 @@ def _unknown_symbol(s, exercise) -> str:
     name (or λ's) gets the name of the function of time to use instead."""
     if _is_time(s):
         return "t on its own (time enters only through the coordinates)"
-    namespace = "ex1" if exercise is EX1 else "fourbar"
-    if s.name in exercise.functions:
-        key = exercise.functions[s.name][0]
+    namespace = exercise.title
+    if exercise.function(s.name) is not None:
+        key = exercise.function(s.name)[0]
         return f"the plain symbol {s.name} (use {namespace}.{key}, a function of time)"
-    if s.name in ("lambda", "lam", "λ") and exercise is EX1:
-        return f"the plain symbol {s.name} (use ex1.lam, a function of time)"
-    return f"the symbol {s.name}"
+    return f"the symbol {s.name}{_did_you_mean(s.name, exercise)}"
+
+
+def _did_you_mean(name: str, exercise) -> str:
+    """A hint for a name the exercise does not have: the book's spelling of the symbol it is
+    closest to (same letters up to case, or nearly), or the other exercise's, or nothing."""
+    other = EX2 if exercise is EX1 else EX1
+    if (len(name) > 1 or name.isupper()) and (other.parameter(name) or other.function(name)):
+        key = other.parameter(name) or other.function(name)[0]
+        return f" (a symbol of exercise {1 if other is EX1 else 2}, {other.spelled(key)})"
+    keys = {**exercise.parameters, **{k: v[0] for k, v in exercise.functions.items()}}
+    folded = {spelling.casefold(): key for spelling, key in keys.items()}
+    key = folded.get(_spelling(name).casefold())
+    if key is None:
+        close = difflib.get_close_matches(_spelling(name), list(keys), n=1, cutoff=0.75)
+        key = keys[close[0]] if close else None
+    return f" — did you mean {exercise.spelled(key)}?" if key else ""
 
 
 # =========================================================================== numbers
@@ -666,12 +746,37 @@ class _Solution:
     consistent: np.ndarray  # (n,) bool
     rank: int  # the smallest rank over the points
     zero_rows: list  # equations that contain no unknown (and do not vanish)
+    determined_at: np.ndarray = None  # (n, k) bool: fixed by the equations at each point
+    unbounded: np.ndarray = None  # (n, m) bool: an equation far larger there than elsewhere
+
+
+#: An equation whose size at a point is below this share of its typical size (its median over
+#: the points) vanishes there: it was multiplied by a factor that is zero at that state (cos θ
+#: at θ = π/2). Above the inverse share it is unbounded there (divided by such a factor).
+#: Random points never come near either bound; special angles (stored to 12 digits) pass it.
+COLLAPSE = 1e-8
+
+
+def _row_anomalies(A: np.ndarray, b: np.ndarray):
+    """(vanishing, unbounded): (n, m) masks of the equations that vanish at a point (their
+    coefficients and right side together, relative to their median size over the points) or
+    blow up there. The per-point scaling of :func:`_solve` would hide both."""
+    size = np.maximum(np.max(np.abs(A), axis=2), np.abs(b))  # (n, m)
+    typical = np.median(size, axis=0)  # (m,)
+    live = typical > 0
+    vanishing = live & (size < COLLAPSE * typical)
+    unbounded = live & (size > typical / COLLAPSE)
+    return vanishing, unbounded
 
 
 def _solve(A: np.ndarray, b: np.ndarray) -> _Solution:
     """Least squares per point, on rows and columns scaled to unit size (an equation's scaling
-    does not matter); then which unknowns are determined and whether the system is consistent."""
+    does not matter — unless it vanishes at a point where it does elsewhere, which makes the
+    equation 0 = 0 there: :func:`_row_anomalies`); then which unknowns are determined and
+    whether the system is consistent."""
     n, _, k = A.shape
+    vanishing, unbounded = _row_anomalies(A, b)
+    A, b = A * ~vanishing[:, :, None], b * ~vanishing
     A, b, zero_rows = _without_constant_rows(A, b)
     row = np.maximum(np.max(np.abs(A), axis=2), np.abs(b))  # (n, m)
     row = np.where(row > 0, row, 1.0)
@@ -680,7 +785,7 @@ def _solve(A: np.ndarray, b: np.ndarray) -> _Solution:
     col = np.where(col > 0, col, 1.0)
     An = An / col
     u = np.zeros((n, k))
-    determined = np.ones(k, dtype=bool)
+    determined_at = np.ones((n, k), dtype=bool)
     consistent = np.ones(n, dtype=bool)
     rank = k
     for p in range(n):
@@ -690,11 +795,13 @@ def _solve(A: np.ndarray, b: np.ndarray) -> _Solution:
         x = Vt[:r].T @ ((U[:, :r].T @ bn[p]) / s[:r])
         u[p] = x / col
         null = Vt[r:]
-        determined &= np.all(np.abs(null) < 1e-6, axis=0) if len(null) else True
+        if len(null):
+            determined_at[p] = np.all(np.abs(null) < 1e-6, axis=0)
         residual = An[p] @ x - bn[p]
         size = np.abs(An[p]) @ np.abs(x) + np.abs(bn[p])
         consistent[p] = np.all(np.abs(residual) <= 1e-8 * size + 1e-12)
-    return _Solution(u, determined, consistent, rank, zero_rows)
+    return _Solution(u, determined_at.all(axis=0), consistent, rank, zero_rows, determined_at,
+                     unbounded)
 
 
 def _without_constant_rows(A, b):
@@ -778,11 +885,7 @@ def _motion(part: str, answer, fp, name=None) -> _Motion:
         rows = ", ".join(map(str, solution.zero_rows))
         raise _Wrong(f"Equation {rows} of {name} contains no acceleration and is not zero at "
                      "the test states: it is not an equation of motion.")
-    undetermined = [k for k, ok in zip(unknowns, solution.determined, strict=True) if not ok]
-    if undetermined:
-        raise _Wrong(f"{name} does not determine {_labels(EX1, undetermined)}: its equations "
-                     f"are not independent enough (rank {solution.rank} for "
-                     f"{len(unknowns)} unknowns).")
+    _check_rank(solution, unknowns, points, EX1, name, "the accelerations")
     if not solution.consistent.all():
         raise _Wrong(f"{name} is inconsistent: no accelerations satisfy all of its equations "
                      f"at {int((~solution.consistent).sum())} of {n} test points (one of them "
@@ -790,6 +893,54 @@ def _motion(part: str, answer, fp, name=None) -> _Motion:
     values = dict(zip(unknowns, solution.u.T, strict=True))
     lam = values.pop("lam", None)
     return _Motion(_five(values, points), lam, notes, plain)
+
+
+_SPECIAL = ((0.0, "0"), (np.pi / 2, "π/2"), (-np.pi / 2, "−π/2"), (np.pi, "π"), (-np.pi, "π"))
+
+
+def _angle_text(value: float) -> str:
+    for angle, text in _SPECIAL:
+        if abs(value - angle) < 1e-9:
+            return text
+    return f"{value:.4g}"
+
+
+def _state_text(points, p: int, how: str = "multiplied") -> tuple[str, str]:
+    """The state at point p for the feedback, and a guess at the factor that vanishes there:
+    ("θ = π/2", " (multiplied by cos θ?)")."""
+    theta = float(points["theta"][p])
+    guess = f" ({how} by cos θ?)" if abs(np.cos(theta)) < 1e-9 else \
+        f" ({how} by sin θ?)" if abs(np.sin(theta)) < 1e-9 else ""
+    return f"θ = {_angle_text(theta)}", guess
+
+
+def _check_rank(solution, unknowns, points, exercise, name, what):
+    """Raise _Wrong when the equations do not determine every unknown at every point: where
+    they lose rank at some states only (the reference never does at the points), name the
+    state and the likely cause; an equation unbounded at a state is not defined there."""
+    if solution.unbounded is not None and solution.unbounded.any():
+        p, row = (int(i) for i in np.argwhere(solution.unbounded)[0])
+        at, guess = _state_text(points, p, "divided")
+        raise _Wrong(f"At {at} equation {row + 1} of {name} is unbounded{guess}: far larger "
+                     "than at every other test state, it is not defined there, where the "
+                     "reference's equations are. Do not divide an equation by a factor that "
+                     "can vanish.")
+    undetermined = [k for k, ok in zip(unknowns, solution.determined, strict=True) if not ok]
+    if not undetermined:
+        return
+    lost = ~solution.determined_at.all(axis=1)
+    if lost.all():
+        raise _Wrong(f"{name} does not determine {_labels(exercise, undetermined)}: its "
+                     f"equations are not independent enough (rank {solution.rank} for "
+                     f"{len(unknowns)} unknowns).")
+    p = int(np.nonzero(lost)[0][0])
+    keys = [k for k, ok in zip(unknowns, solution.determined_at[p], strict=True) if not ok]
+    at, guess = _state_text(points, p)
+    raise _Wrong(f"At {at} your equations do not determine {_labels(exercise, keys)}{guess}: "
+                 f"{name} loses rank there ({int(lost.sum())} of "
+                 f"{len(lost)} test states), while the reference's equations determine "
+                 f"{what} at every state — equations multiplied by a factor that vanishes at "
+                 "some state are not equivalent there.")
 
 
 def _check_count(part, count, name):
@@ -1249,13 +1400,15 @@ def _grade_1e(answer, fp):
 
 
 # =========================================================================== exercise 2
-def _model(used) -> str:
-    """``rigid`` when the answer has any inertia I_i, ``point_mass`` (I_i = 0) otherwise."""
-    return "rigid" if used & set(_INERTIAS) else "point_mass"
+# Which inertia models an answer is judged in and what its agreement on each assembly branch
+# means: lib.grading.linkage.
 
 
-_POINT_MASS_NOTE = "(Point-mass links, I1 = I2 = I3 = 0: accepted, the statement gives the " \
-                   "links' masses only.)"
+def _fits_2(values: Mapping, fp, model) -> dict:
+    """Per quantity (τ, F_Ox, ...): its per-point agreement with the model's reference."""
+    reference = fp["exercise2"]["reference"][model]
+    rtol = fp["tolerance"]["relative"]
+    return {k: _agreement(v, reference[k], rtol)[0] for k, v in values.items()}
 
 
 def _grade_2a(answer, fp) -> Result:
@@ -1281,27 +1434,59 @@ def _grade_2a(answer, fp) -> Result:
         raise _Wrong(f"{name} is not linear in τ: the torque enters the equation of motion "
                      "linearly.")
     coefficient, rhs = linear.A[:, 0, 0], linear.b[:, 0]
-    vanishing = np.abs(coefficient) <= 1e-12 * (np.abs(rhs) + 1)
-    if vanishing.any():
-        raise _Wrong(f"τ's coefficient in {name} is zero at {int(vanishing.sum())} of {n} test "
-                     "points: the equation does not determine τ there.")
-    model = _model(plain.used)
+    _check_coefficient(coefficient, points, name)
     values = {"tau": rhs / coefficient}
     tol = fp["tolerance"]
-    comparison = _compare(values, fp["exercise2"]["reference"][model], tol)
-    note = [_POINT_MASS_NOTE] if model == "point_mass" else []
-    if comparison["tau"][0] == "right":
-        return Result("2a", "correct", 20, 20, " ".join(
-            [f"Correct: your equation gives the right τ at all {n} test points.", *note]))
-    if comparison["tau"][0] == "close":
-        raise _Undecided(_close_message(comparison, EX2, n))
-    for mistake in fp["parts"]["2a"]["mistakes"]:
-        if _matches(values, mistake["values"][model], tol):
-            raise _Wrong(f"✗ Recognised a common mistake: {mistake['name']}. {mistake['hint']}",
-                         (mistake["id"],))
+    branches = points["branch"]
+    models = linkage.candidate_models(plain.used)
+    fits = {m: linkage.branch_fit(_fits_2(values, fp, m)["tau"], branches) for m in models}
+    for wanted in ("both", linkage.STATED_BRANCH):
+        for model in models:
+            if fits[model] == wanted:
+                head = f"Correct: your equation gives the right τ at all {n} test points." \
+                    if wanted == "both" else "Correct: " + linkage.branch_sentence(
+                        "your equation is", _fits_2(values, fp, model)["tau"], branches)
+                return Result("2a", "correct", 20, 20,
+                              " ".join(x for x in (head, linkage.MODEL_NOTES[model]) if x))
+    comparisons = {m: _compare(values, fp["exercise2"]["reference"][m], tol) for m in models}
+    for model in models:
+        if comparisons[model]["tau"][0] == "close":
+            raise _Undecided(_close_message(comparisons[model], EX2, n))
+    for model in models:
+        if fits[model] == linkage.OTHER_BRANCH:
+            raise _Wrong(" ".join(x for x in (
+                linkage.other_branch_sentence("Your equation is", branches),
+                linkage.MODEL_NOTES[model]) if x), ("2a.other_branch",))
+    for model in models:
+        for mistake in fp["parts"]["2a"]["mistakes"]:
+            if _matches(values, mistake["values"][model], tol):
+                raise _Wrong(f"✗ Recognised a common mistake: {mistake['name']}. "
+                             f"{mistake['hint']}", (mistake["id"],))
+    model = models[0]
     raise _Wrong(" ".join([f"Your equation is linear in τ, but the τ it gives differs from the "
-                           f"reference at {comparison['tau'][1]} of {n} test points.",
-                           *_missing_inputs_2(plain.used), *note]))
+                           f"reference at {comparisons[model]['tau'][1]} of {n} test points.",
+                           *_missing_inputs_2(plain.used), *_model_note_wrong(models)]))
+
+
+def _model_note_wrong(models) -> list[str]:
+    return [linkage.NEITHER_MODEL] if len(models) > 1 else []
+
+
+def _check_coefficient(coefficient, points, name):
+    """τ's coefficient in 2a must not vanish (nor blow up) at any point."""
+    n = len(coefficient)
+    typical = np.median(np.abs(coefficient))
+    vanishing = (np.abs(coefficient) <= 1e-12) | (np.abs(coefficient) < COLLAPSE * typical)
+    if vanishing.any():
+        at, guess = _state_text(points, int(np.nonzero(vanishing)[0][0]))
+        raise _Wrong(f"τ's coefficient in {name} is zero at {int(vanishing.sum())} of {n} test "
+                     f"points (at {at}{guess}): the equation does not determine τ there, while "
+                     "the equation of motion does at every state.")
+    if np.any(np.abs(coefficient) > typical / COLLAPSE):
+        at, guess = _state_text(points, int(np.argmax(np.abs(coefficient))), "divided")
+        raise _Wrong(f"At {at} {name} is unbounded{guess}: far larger than at every other test "
+                     "state, it is not defined there. Do not divide the equation by a factor "
+                     "that can vanish.")
 
 
 def _missing_inputs_2(used) -> list[str]:
@@ -1333,18 +1518,55 @@ def _grade_2b(answer, fp) -> Result:
     return _score_2b(values, problems, used, fp, n)
 
 
+def _key_spelling(key) -> str:
+    """A dict key as the quantity it names: "F_A", "FA", "f_a", "τ" and fourbar.tau all spell
+    "fa" or "tau" (no two quantities of 2b share a spelling, so case does not matter here)."""
+    if isinstance(key, AppliedUndef):
+        key = key.func.__name__
+    elif isinstance(key, sp.Symbol):
+        key = key.name
+    return _spelling(_text_of(key)).replace(" ", "").casefold()
+
+
+def _quantities_of(answer: Mapping):
+    """{quantity: (how it was given, value)} of a mapping answer, matching keys by their
+    spelling and accepting a pin force as two component keys ("F_Ox", "F_Oy"); and the keys
+    that name nothing (ignored, with a note)."""
+    keys = list(answer)
+    by_spelling = {}
+    for key in keys:
+        by_spelling.setdefault(_key_spelling(key), []).append(key)
+    found, used = {}, set()
+    for quantity, components in _QUANTITIES.items():
+        exact = [k for k in keys if isinstance(k, str) and k == quantity]
+        same = exact or by_spelling.get(_key_spelling(quantity), [])
+        if same:
+            found[quantity] = (same[0], answer[same[0]])
+            used.add(id(same[0]))
+            continue
+        parts = [by_spelling.get(_key_spelling(c), []) for c in components]
+        if quantity != "tau" and all(parts):
+            found[quantity] = (" and ".join(map(repr, (p[0] for p in parts))),
+                               (answer[parts[0][0]], answer[parts[1][0]]))
+            used.update(id(p[0]) for p in parts)
+    extra = sorted(_text_of(k) for k in keys if id(k) not in used)
+    return found, extra
+
+
 def _solved_form(answer: Mapping, points, n):
     """The mapping form: each quantity an expression (τ) or a pair of them, judged on its own
-    so that one broken entry costs only its own points."""
+    so that one broken entry costs only its own points. Keys that name no quantity are
+    ignored, with a note."""
     name = "answer_2b"
     problems, values, used = {}, {}, set()
+    found, extra = _quantities_of(answer)
     for quantity, keys in _QUANTITIES.items():
         label = f"{name}[{quantity!r}]"
-        if quantity not in answer:
+        if quantity not in found:
             problems[quantity] = f"{name} has no {quantity!r}"
             continue
         try:
-            value = answer[quantity]
+            _, value = found[quantity]
             entries = [_scalar(value, label)] if quantity == "tau" else _pair(value, label)
             plain = _plain(entries, EX2, label)
             unknown = sorted(plain.used & {"tau", *_PINS})
@@ -1358,17 +1580,21 @@ def _solved_form(answer: Mapping, points, n):
             continue
         used |= plain.used
         values |= dict(zip(keys, table, strict=True))
-    extra = sorted(set(map(_text_of, answer)) - set(_QUANTITIES))
     if extra:
-        problems["extra"] = f"(ignored keys: {', '.join(extra)})"
+        problems["extra"] = f"(Ignored keys, which name no quantity of 2b: {', '.join(extra)}.)"
     return values, problems, used
 
 
 def _pair(value, name):
     if isinstance(value, sp.MatrixBase):
         entries = list(value) if 1 in value.shape else None
+    elif isinstance(value, np.ndarray):
+        entries = list(np.ravel(value)) if value.size == 2 else None
     elif isinstance(value, (list, tuple, sp.Tuple)):
         entries = list(value)
+        if len(entries) == 2 and all(isinstance(x, (list, tuple)) and len(x) == 1
+                                     for x in entries):
+            entries = [x[0] for x in entries]  # a column [[Fx], [Fy]]
     else:
         entries = None
     if entries is None or len(entries) != 2:
@@ -1397,6 +1623,8 @@ def _equation_form(answer, points, n):
     if not solution.consistent.all():
         raise _Wrong(f"{name} is inconsistent at {int((~solution.consistent).sum())} of {n} "
                      "test points: no torque and pin forces satisfy all of its equations.")
+    if solution.unbounded.any():
+        _check_rank(solution, unknowns, points, EX2, name, "τ and the pin forces")
     problems, values = {}, {}
     for j, key in enumerate(unknowns):
         if solution.determined[j]:
@@ -1408,31 +1636,80 @@ def _equation_form(answer, points, n):
             problems[quantity] = f"{_labels(EX2, absent)} {_verb(absent, 'does', 'do')} not " \
                                  "appear in your equations"
         elif loose:
-            problems[quantity] = f"your equations do not determine {_labels(EX2, loose)}"
+            problems[quantity] = f"your equations do not determine {_labels(EX2, loose)}" + \
+                _where_rank_is_lost(solution, [unknowns.index(k) for k in loose], points)
     if len(exprs) < 9:
         problems["count"] = f"({len(exprs)} equations: the three links give nine)"
     return values, problems, plain.used
+
+
+def _where_rank_is_lost(solution, columns, points) -> str:
+    """" at θ = π/2 (multiplied by cos θ?)" when the equations lose rank at some states only."""
+    lost = ~solution.determined_at[:, columns].all(axis=1)
+    if lost.all() or not lost.any():
+        return ""
+    at, guess = _state_text(points, int(np.nonzero(lost)[0][0]))
+    return f" at {at}{guess}: they lose rank there ({int(lost.sum())} of {len(lost)} test states)"
 
 
 def _verb(items, one: str, many: str) -> str:
     return one if len(items) == 1 else many
 
 
+_NOTES_2B = ("count", "extra")
+
+
 def _score_2b(values, problems, used, fp, n) -> Result:
-    model = _model(used)
+    """Credit per quantity, in the inertia model that gives the most (point masses or uniform
+    rods for an answer without I_i); the verdict follows the points: correct exactly when
+    every quantity is credited and nothing is undecided."""
+    models = linkage.candidate_models(used)
+    scored = [_score_2b_in(model, values, problems, fp, n) for model in models]
+    points, lines, mistakes, undecided, model = max(scored, key=lambda r: (r[0], bool(r[2])))
+    verdict = "undecided" if undecided else "correct" if points == 20 else "wrong"
+    if verdict == "correct":
+        fully = all(_branch_of(values, fp, model, k) == "both" for k in _QUANTITIES)
+        head = f"Correct: τ and all four pin forces are right at all {n} test points." if fully \
+            else "Correct: " + " ".join(lines)
+        notes = [problems[k] for k in _NOTES_2B if k in problems]
+        return Result("2b", "correct", 20, 20, " ".join(
+            x for x in (head, *notes, linkage.MODEL_NOTES[model]) if x), mistakes)
+    lines += [problems[k] for k in _NOTES_2B if k in problems]
+    lines += [linkage.MODEL_NOTES[model]] if points > 0 or len(models) == 1 else \
+        _model_note_wrong(models)
+    return Result("2b", verdict, points, 20, " ".join(x for x in lines if x), mistakes)
+
+
+def _branch_of(values, fp, model, quantity):
+    keys = _QUANTITIES[quantity]
+    if not all(k in values for k in keys):
+        return None
+    fits = _fits_2({k: values[k] for k in keys}, fp, model)
+    return linkage.branch_fit(np.all([fits[k] for k in keys], axis=0),
+                              fp["exercise2"]["points"]["branch"])
+
+
+def _score_2b_in(model, values, problems, fp, n):
+    """(points, feedback lines, mistake ids, undecided, model) of 2b in one inertia model."""
     reference = fp["exercise2"]["reference"][model]
     tol = fp["tolerance"]
+    branches = fp["exercise2"]["points"]["branch"]
     comparison = _compare(values, reference, tol)
-    points, lines, wrong_keys, undecided = 0.0, [], [], False
+    points, lines, wrong_keys, undecided, other = 0.0, [], [], False, []
     for quantity, keys in _QUANTITIES.items():
         label = "τ" if quantity == "tau" else quantity
         if quantity in problems:
             lines.append(f"{label}: 0 — {problems[quantity]}.")
             continue
         states = [comparison[k][0] for k in keys]
-        if all(s == "right" for s in states):
+        branch = _branch_of(values, fp, model, quantity)
+        if branch in ("both", linkage.STATED_BRANCH):
             points += _CREDIT[quantity]
-            lines.append(f"{label} right (+{_CREDIT[quantity]}).")
+            lines.append(f"{label} right (+{_CREDIT[quantity]})." if branch == "both" else
+                         f"{label} right for the {branch} assembly (+{_CREDIT[quantity]}).")
+        elif branch == linkage.OTHER_BRANCH:
+            other.append(label)
+            lines.append(f"{label}: right for the {branch} assembly only (0/{_CREDIT[quantity]}).")
         elif "wrong" not in states:
             undecided = True
             lines.append(f"{label}: nearly right — flagged for a human.")
@@ -1440,18 +1717,17 @@ def _score_2b(values, problems, used, fp, n) -> Result:
             wrong_keys.extend(k for k in keys if comparison[k][0] != "right")
             lines.append(f"{label}: wrong (0/{_CREDIT[quantity]}).")
     mistakes, hints = _mistakes_2b(values, wrong_keys, fp, model, reference)
-    lines += hints
-    if not wrong_keys and not problems and not undecided:
-        head = f"Correct: τ and all four pin forces are right at all {n} test points."
-        note = [_POINT_MASS_NOTE] if model == "point_mass" else []
-        return Result("2b", "correct", 20, 20, " ".join([head, *note]))
-    for key in ("count", "extra"):
-        if key in problems:
-            lines.append(problems[key])
-    if model == "point_mass":
-        lines.append(_POINT_MASS_NOTE)
-    verdict = "undecided" if undecided else "wrong"
-    return Result("2b", verdict, points, 20, " ".join(lines), mistakes)
+    on_branch = [q for q in _QUANTITIES if q not in problems
+                 and _branch_of(values, fp, model, q) == linkage.STATED_BRANCH]
+    if on_branch:
+        first = _QUANTITIES[on_branch[0]][0]
+        ok = _fits_2({first: values[first]}, fp, model)[first]
+        hints.append(linkage.branch_sentence("Your values are", ok, branches))
+    if other:
+        mistakes = (*mistakes, "2b.other_branch")
+        hints.append(linkage.other_branch_sentence(f"{', '.join(other)} "
+                                                   f"{_verb(other, 'is', 'are')}", branches))
+    return points, lines + hints, tuple(mistakes), undecided, model
 
 
 def _mistakes_2b(values, wrong_keys, fp, model, reference):

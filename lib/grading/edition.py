@@ -34,6 +34,7 @@ STUDENT_FILES = (
     "lib/show.py",
     "lib/grading/__init__.py",
     "lib/grading/checks.py",
+    "lib/grading/linkage.py",
     "lib/grading/wire.py",
     "book/assignments/fingerprints.json",
     "book/assignments/homework.ipynb",

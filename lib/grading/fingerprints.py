@@ -12,14 +12,18 @@ reads gives nothing away: it holds inputs and outputs, never a formula.
 What the file holds (:func:`build`):
 
 - ``exercise1``: ``points`` — parameters m1, m2, h, g; the state x1, y1, θ and rates, with
-  particle 2's coordinates and rates by the coordinate map; the applied forces — and
+  particle 2's coordinates and rates by the coordinate map (the last points at the special
+  angles θ = 0, ±π/2, π); the applied forces — and
   ``reference``, the accelerations (ẍ1, ÿ1, θ̈, ẍ2, ÿ2) and λ in the book's convention
   (L̄ = T − V + λ c, c = |q1 − q2|² − h²). Parts 1a–1c share them: the three formulations are
   equivalent, so their accelerations are the same.
 - ``exercise2``: ``points`` — per point a linkage (lengths, masses, inertias, gravity), a branch,
-  the crank state θ, θ̇, θ̈ and the closure's φ, ψ and their rates, kept away from toggles — and
-  ``reference`` τ and the pin forces, for the rigid links of the point (``rigid``) and for
-  point masses, I1 = I2 = I3 = 0 (``point_mass``: the statement gives masses only).
+  the crank state θ, θ̇, θ̈ and the closure's φ, ψ and their rates, kept away from toggles; the
+  last points are special (:data:`SPECIAL_CRANKS_2`: θ = 0, ±π/2, π and where the closure's
+  coefficients vanish, each on both branches) — and ``reference`` τ and the pin forces, for
+  the rigid links of the point (``rigid``), for point masses, I1 = I2 = I3 = 0
+  (``point_mass``: the statement gives masses only) and for uniform slender rods,
+  I_i = m_i L_i²/12 (``uniform_rod``). Mistakes have their values in the three models too.
 - ``parts``: per part its mistake fingerprints — a stable id, a name, a hint, and the outputs of
   the mistaken formulation at the same points — and, for 1d and 1e, the seed and count of the
   identity points the checker draws itself.
@@ -51,7 +55,17 @@ __all__ = ["PATH", "SEED", "build", "differences", "main", "write"]
 #: Where the checker finds the fingerprints (the assignment folder, shipped to students).
 PATH = Path(__file__).resolve().parents[2] / "book" / "assignments" / "fingerprints.json"
 SEED = 20240607
-POINTS_1, POINTS_2 = 32, 30
+POINTS_1, POINTS_2 = 32, 30  # random points; the special ones below come on top
+#: Exercise 1's special crank angles: where sin θ or cos θ vanishes, so that an answer multiplied
+#: (or divided) by one of them shows it (it loses rank, or is unbounded, there).
+SPECIAL_ANGLES_1 = (0.0, math.pi / 2, -math.pi / 2, math.pi)
+#: Exercise 2's special points, each on both branches: the crank along the axes (sin θ = 0 or
+#: cos θ = 0), and where a coefficient of the A cos x + B sin x = C closure vanishes —
+#: A2 = 2h(a − g cos θ) = 0 (cos θ = a/g) and A1 = 2b(a cos θ − g) = 0 (cos θ = g/a).
+SPECIAL_CRANKS_2 = ("0", "pi/2", "-pi/2", "pi", "A2=0", "A1=0")
+#: The inertia models of exercise 2's references: the point's own inertias, point masses
+#: (I_i = 0) and uniform slender rods (I_i = m_i L_i²/12, L = a, h, b).
+MODELS_2 = ("rigid", "point_mass", "uniform_rod")
 IDENTITY_POINTS, IDENTITY_SEED = 24, 7
 TOLERANCE = {
     "relative": 1e-6,  # agreement with the reference, relative to the value's scale
@@ -87,11 +101,14 @@ def _signed(rng, n, lo, hi):
 
 def exercise1_points(rng, n) -> dict:
     """Seeded inputs of exercise 1: parameters, state (with particle 2 by the coordinate map)
-    and applied forces, each an array of n values."""
+    and applied forces, each an array of n values with |sin θ|, |cos θ| > 0.15 and then the
+    special angles :data:`SPECIAL_ANGLES_1`."""
+    theta = np.concatenate([_angles_away_from_axes(rng, n), SPECIAL_ANGLES_1])
+    n = len(theta)
     params = {"m1": rng.uniform(0.5, 3.0, n), "m2": rng.uniform(0.5, 3.0, n),
               "h": rng.uniform(0.4, 2.0, n), "g": rng.uniform(5.0, 15.0, n)}
     state = {"x1": rng.uniform(-2, 2, n), "y1": rng.uniform(-2, 2, n),
-             "theta": _angles_away_from_axes(rng, n),
+             "theta": theta,
              "x1_dot": rng.uniform(-2, 2, n), "y1_dot": rng.uniform(-2, 2, n),
              "theta_dot": _signed(rng, n, 0.5, 3.0)}
     forces = {name: _signed(rng, n, 0.3, 5.0) for name in ("f1x", "f1y", "f2x", "f2y")}
@@ -290,9 +307,23 @@ def _crank_angle(rng, lb, margin=0.1):
     return rng.uniform(lo + inset, hi - inset)
 
 
-def _one_point_2(rng) -> dict:
+def _special_crank(rng, special, lb):
+    """The crank angle of a special point (:data:`SPECIAL_CRANKS_2`) for the linkage, or None
+    when the linkage has no such angle or does not assemble there."""
+    if special in ("A2=0", "A1=0"):
+        ratio = lb.a / lb.g if special == "A2=0" else lb.g / lb.a
+        if not 0.05 < ratio < 0.95:
+            return None
+        theta = float(rng.choice([-1.0, 1.0])) * math.acos(ratio)
+    else:
+        theta = {"0": 0.0, "pi/2": math.pi / 2, "-pi/2": -math.pi / 2, "pi": math.pi}[special]
+    return theta if fourbar.grashof(lb).contains(theta) else None
+
+
+def _one_point_2(rng, special=None, branch=None) -> dict:
     """One well-conditioned exercise 2 point: far from toggles (|sin(θ + φ − ψ)| > 0.3) and from
-    a horizontal rocker (|sin ψ| > 0.2, where the seed's rocker potential is unbounded)."""
+    a horizontal rocker (|sin ψ| > 0.2, where the seed's rocker potential is unbounded). A
+    ``special`` point (:data:`SPECIAL_CRANKS_2`) has that crank angle, on the given branch."""
     while True:
         a, h, b, g = rng.uniform(0.6, 3.0, 4)
         masses = rng.uniform(0.5, 3.0, 3)
@@ -300,9 +331,17 @@ def _one_point_2(rng) -> dict:
             lb = fourbar.FourBar(a, h, b, g, *masses)
         except ValueError:
             continue
-        theta = float(_crank_angle(rng, lb))
-        branch = str(rng.choice(fourbar.BRANCHES))
-        phi, psi = fourbar.closure(lb, theta, branch)
+        if special is None:
+            theta = float(_crank_angle(rng, lb))
+            branch = str(rng.choice(fourbar.BRANCHES))
+        else:
+            theta = _special_crank(rng, special, lb)
+            if theta is None:
+                continue
+        try:
+            phi, psi = fourbar.closure(lb, theta, branch)
+        except ValueError:  # at the end of the assembly range, to rounding
+            continue
         if abs(math.sin(theta + phi - psi)) < 0.3 or abs(math.sin(psi)) < 0.2:
             continue
         inertias = masses * np.array([a, h, b]) ** 2 / 12 * rng.uniform(0.5, 1.5, 3)
@@ -316,19 +355,27 @@ def _one_point_2(rng) -> dict:
 
 
 def exercise2_points(rng, n) -> dict:
-    """n seeded exercise 2 points, each with its own linkage, as columns."""
+    """n seeded exercise 2 points, each with its own linkage, and then the special points
+    (:data:`SPECIAL_CRANKS_2`, each on both branches), as columns."""
     rows = [_one_point_2(rng) for _ in range(n)]
+    rows += [_one_point_2(rng, special, branch) for special in SPECIAL_CRANKS_2
+             for branch in fourbar.BRANCHES]
     return {k: [row[k] for row in rows] if k == "branch" else np.array([row[k] for row in rows])
             for k in rows[0]}
 
 
 def _linkages(P, model, **changes):
-    """The FourBar of each point: ``rigid`` with the point's inertias, ``point_mass`` without."""
+    """The FourBar of each point: ``rigid`` with the point's inertias, ``point_mass`` without,
+    ``uniform_rod`` with I_i = m_i L_i²/12 (:meth:`lib.fourbar.FourBar.uniform_rods`)."""
     out = []
     for i in range(len(P["theta"])):
         values = {k: float(P[k][i]) for k in _LINKAGE_KEYS}
         if model == "point_mass":
             values |= {"I1": 0.0, "I2": 0.0, "I3": 0.0}
+        elif model == "uniform_rod":
+            rods = fourbar.FourBar.uniform_rods(*(values[k] for k in ("a", "h", "b", "g", "m1",
+                                                                       "m2", "m3")))
+            values |= {"I1": rods.I1, "I2": rods.I2, "I3": rods.I3}
         values |= {k: float(v[i]) if np.ndim(v) else v for k, v in changes.items()}
         out.append(fourbar.FourBar(**values))
     return out
@@ -365,11 +412,21 @@ def _at_points(exprs, P, model) -> list[np.ndarray]:
     coordinates = (S.theta, S.phi, S.psi)
     plain = [to_plain(sp.sympify(e), coordinates) for e in exprs]
     f = sp.lambdify([_state_symbols(), fourbar.PARAMETERS], plain, modules="numpy")
-    params = [np.zeros_like(P["theta"]) if model == "point_mass" and k.startswith("I")
-              else P[k] for k in (s.name for s in fourbar.PARAMETERS)]
+    params = [_inertias(P, model)[k] if k.startswith("I") else P[k]
+              for k in (s.name for s in fourbar.PARAMETERS)]
     n = len(P["theta"])
     return [np.broadcast_to(np.asarray(v, float), (n,)) + 0.0
             for v in f([P[k] for k in _STATE_KEYS_2], params)]
+
+
+def _inertias(P, model) -> dict:
+    """I1, I2, I3 at every point in a model (see :data:`MODELS_2`)."""
+    if model == "rigid":
+        return {k: P[k] for k in ("I1", "I2", "I3")}
+    if model == "point_mass":
+        return {k: np.zeros_like(P["theta"]) for k in ("I1", "I2", "I3")}
+    return {f"I{i}": P[f"m{i}"] * P[length] ** 2 / 12
+            for i, length in ((1, "a"), (2, "h"), (3, "b"))}
 
 
 def _rate_along(expr):
@@ -480,7 +537,7 @@ def _seed_system(lb, theta, theta_dot, theta_ddot, branch):
 
 
 def _exercise2_mistakes(part, P) -> list[dict]:
-    models = ("rigid", "point_mass")
+    models = MODELS_2
     out = []
     if part == "2a":
         for key, name, hint, compute in _MISTAKES_2A:
@@ -542,8 +599,7 @@ def build(seed: int = SEED) -> dict:
         "tolerance": TOLERANCE,
         "exercise1": {"points": P1, "reference": exercise1_reference(P1)},
         "exercise2": {"points": P2,
-                      "reference": {m: exercise2_reference(P2, m)
-                                    for m in ("rigid", "point_mass")}},
+                      "reference": {m: exercise2_reference(P2, m) for m in MODELS_2}},
         "parts": parts,
     }
     return _rounded(data)

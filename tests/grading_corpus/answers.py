@@ -261,6 +261,42 @@ REVERSED_A = NE2.replace("[(O, FO), (A, -FA)]", "[(O, FO), (A, FA)]").replace(
     "[(A, FA), (B, -FB)]", "[(A, -FA), (B, -FB)]")
 
 
+#: The closure solved explicitly, A cos x + B sin x = C by x = atan2(B, A) ∓ arccos(C/√(A² + B²))
+#: (the worked solution's equations, with atan2 instead of its arctan + π): "-" is the open
+#: assembly, "+" the crossed one. ``explicit`` puts φ(θ), ψ(θ) and their rates into an answer.
+CLOSURE = """\
+A1, B1 = 2 * a * b * sp.cos(th) - 2 * gl * b, 2 * a * b * sp.sin(th)
+C1 = b**2 + a**2 + gl**2 - hc**2 - 2 * a * gl * sp.cos(th)
+A2, B2 = 2 * a * hc - 2 * gl * hc * sp.cos(th), 2 * gl * hc * sp.sin(th)
+C2 = b**2 - a**2 - gl**2 - hc**2 + 2 * a * gl * sp.cos(th)
+psi_of = sp.atan2(B1, A1) {sign} sp.acos(C1 / sp.sqrt(A1**2 + B1**2))
+phi_of = sp.atan2(B2, A2) {sign} sp.acos(C2 / sp.sqrt(A2**2 + B2**2))
+closed = {{ph.diff(t, 2): phi_of.diff(t, 2), ps.diff(t, 2): psi_of.diff(t, 2),
+          ph.diff(t): phi_of.diff(t), ps.diff(t): psi_of.diff(t)}}
+
+
+def explicit(e):
+    return e.subs(closed).subs({{ph: phi_of, ps: psi_of}})
+"""
+OPEN, CROSSED = CLOSURE.format(sign="-"), CLOSURE.format(sign="+")
+
+#: Uniform slender rods, I_i = m_i L_i²/12, substituted for the inertias.
+RODS = "I1, I2, I3 = m1 * a**2 / 12, m2 * hc**2 / 12, m3 * b**2 / 12\n"
+
+#: Exercise 1 in the student's own symbols: sp.symbols without assumptions, the "in code"
+#: spellings f1x ... of the notation table, dynamicsymbols from sympy.physics.mechanics.
+OWN_SYMBOLS = """\
+import sympy as sp
+from sympy.physics.mechanics import dynamicsymbols
+
+t = sp.symbols("t")
+x1, y1, th, x2, y2 = dynamicsymbols("x1 y1 theta x2 y2")
+m1, m2, h, g = sp.symbols("m1 m2 h g")
+f1x, f1y, f2x, f2y = sp.symbols("f1x f1y f2x f2y")
+s, c = sp.sin(th), sp.cos(th)
+"""
+
+
 def code(*pieces: str) -> str:
     return "".join(pieces)
 
@@ -272,6 +308,17 @@ U = "undecided"
 CORPUS = [
     # ------------------------------------------------------------------ 1a correct
     Case("1a", "reference form: three Eq, as derived", A1, OK, 10),
+    Case("1a", "own symbols: sp.symbols without real=True, f1x as in the notation table, "
+         "dynamicsymbols", OWN_SYMBOLS + LAGRANGE_1 + """\
+answer_1a = [sp.Eq(L.diff(q.diff(t)).diff(t) - L.diff(q), Qi) for q, Qi in zip((x1, y1, th), Q)]
+""", OK, 10),
+    Case("1a", "Greek names: Function('θ')(t), Symbol('m_1')", A1 + """\
+answer_1a = [e.subs({th: sp.Function("θ")(t), m1: sp.Symbol("m_1")}) for e in answer_1a]
+""", OK, 10),
+    Case("1a", "a list of an Eq between 2×1 matrices and a scalar Eq", A1 + """\
+answer_1a = [sp.Eq(sp.Matrix([answer_1a[0].lhs, answer_1a[1].lhs]),
+                   sp.Matrix([answer_1a[0].rhs, answer_1a[1].rhs])), answer_1a[2]]
+""", OK, 10),
     Case("1a", "expressions (= 0), reordered, sides swapped", A1 + """\
 answer_1a = [answer_1a[2].lhs - answer_1a[2].rhs, sp.Eq(answer_1a[0].rhs, answer_1a[0].lhs),
              answer_1a[1].rhs - answer_1a[1].lhs]
@@ -349,7 +396,19 @@ answer_1a[2] = sp.Eq(answer_1a[2].lhs + 0.00002 * m2 * g * h * c, answer_1a[2].r
 """, U, 0, says='A human will look at it'),
     Case("1a", "cos θ as √(1 − sin² θ): right only where cos θ > 0", A1 + """\
 answer_1a = [(eq.lhs - eq.rhs).subs(c, sp.sqrt(1 - s**2)) for eq in answer_1a]
-""", W, 0, says='at 17 of 32 test points'),
+""", W, 0, says='at 14 of 36 test points'),
+    Case("1a", "every equation multiplied by cos θ: loses rank at θ = ±π/2", A1 + """\
+answer_1a = [c * (eq.lhs - eq.rhs) for eq in answer_1a]
+""", W, 0, says="At θ = π/2 your equations do not determine ẍ1, ÿ1, θ̈ (multiplied by cos θ?)"),
+    Case("1a", "the θ equation multiplied by sin θ: loses rank at θ = 0, π", A1 + """\
+answer_1a[2] = s * (answer_1a[2].lhs - answer_1a[2].rhs)
+""", W, 0, says="At θ = 0 your equations do not determine ÿ1, θ̈ (multiplied by sin θ?)"),
+    Case("1a", "divided by cos θ, sin θ as tan θ: unbounded at θ = ±π/2", A1 + """\
+answer_1a = [sp.expand((eq.lhs - eq.rhs) / c).subs(s / c, sp.tan(th)) for eq in answer_1a]
+""", W, 0, says="is unbounded (divided by cos θ?)"),
+    Case("1a", "a force symbol misspelt F1x", A1 + """\
+answer_1a = [e.subs(f1x, sp.Symbol("F1x")) for e in answer_1a]
+""", W, 0, says="the symbol F1x — did you mean f_1x (lib.symbols.ex1.f1x)?"),
     # ------------------------------------------------------------------ 1a malformed
     Case("1a", "None (not answered)", "answer_1a = None\n", W, 0, says='nothing was assigned'),
     Case("1a", "a Python string", 'answer_1a = "m1*x1dd + m2*x2dd = f1x + f2x"\n', W, 0,
@@ -413,6 +472,25 @@ answer_1a[1] = sp.Add(answer_1a[1].lhs - answer_1a[1].rhs, big, evaluate=False)
     Case("1b", "four Cartesian Eq, the book's λ convention", B1, OK, 10,
          says="λ has the book's convention"),
     Case("1b", "derived by sympy, L̄ = T − V + λc", lagrange_2(SQUARED), OK, 10),
+    Case("1b", "sympy.physics.mechanics.LagrangesMethod: its multiplier lam1(t)",
+         OWN_SYMBOLS + """\
+from sympy.physics.mechanics import LagrangesMethod, Point, ReferenceFrame
+
+N = ReferenceFrame("N")
+P1, P2 = Point("P1"), Point("P2")
+P1.set_vel(N, x1.diff(t) * N.x + y1.diff(t) * N.y)
+P2.set_vel(N, x2.diff(t) * N.x + y2.diff(t) * N.y)
+T = (m1 * (x1.diff(t)**2 + y1.diff(t)**2) + m2 * (x2.diff(t)**2 + y2.diff(t)**2)) / 2
+method = LagrangesMethod(T - m1 * g * y1 - m2 * g * y2, [x1, y1, x2, y2],
+                         hol_coneqs=[(x1 - x2)**2 + (y1 - y2)**2 - h**2],
+                         forcelist=[(P1, f1x * N.x + f1y * N.y), (P2, f2x * N.x + f2y * N.y)],
+                         frame=N)
+answer_1b = method.form_lagranges_equations()
+""", OK, 10, says="opposite sign to the book's"),
+    Case("1b", "λ as dynamicsymbols('lam'), the name in code", B1 + """\
+from sympy.physics.mechanics import dynamicsymbols
+answer_1b = [eq.subs(lam, dynamicsymbols("lam")) for eq in answer_1b]
+""", OK, 10),
     Case("1b", "the opposite sign, L̄ = T − V − λc", lagrange_2(SQUARED, "-"), OK, 10,
          says="opposite sign to the book's"),
     Case("1b", "c = ½(|q1 − q2|² − h²)", lagrange_2(f"({SQUARED}) / 2"), OK, 10,
@@ -474,13 +552,17 @@ answer_1b.append(sp.Eq(lam, lam_ws))
         ("1b.particle2_rod_sign",)),
     Case("1b", "gravity left out", B1.replace(" - m1 * g", "").replace(" - m2 * g", ""), W, 0,
          ("1b.gravity_missing",)),
+    Case("1b", "every equation multiplied by sin θ (θ from the particles)", B1 + """\
+answer_1b = [s * (eq.lhs - eq.rhs) for eq in answer_1b]
+""", W, 0, says="(multiplied by sin θ?)"),
     Case("1b", "gravity along +y", B1.replace(" - m1 * g", " + m1 * g").replace(
         " - m2 * g", " + m2 * g"), W, 0, ("1b.gravity_sign",)),
     Case("1b", "λ differentiated", B1 + "answer_1b[0] = answer_1b[0].lhs - lam.diff(t)\n", W, 0,
          says='λ differentiated'),
-    Case("1b", "a plain symbol for λ", B1 + """\
+    Case("1b", "a plain symbol for λ (it enters without derivatives: the same unknown)",
+         B1 + """\
 answer_1b = [eq.subs(lam, sp.Symbol("lambda")) for eq in answer_1b]
-""", W, 0, says='use ex1.lam'),
+""", OK, 10, says="λ has the book's convention"),
     Case("1b", "Approach 1's three equations instead", A1 + "answer_1b = answer_1a\n", W, 0,
          says='the four Cartesian equations'),
     Case("1b", "a wrong constraint acceleration as the fifth equation", B1 + """\
@@ -496,6 +578,13 @@ answer_1b += [sp.Eq(lam, 1), sp.Eq(lam, 2)]
     Case("1b", "None", "answer_1b = None\n", W, 0),
     # ------------------------------------------------------------------ 1c correct
     Case("1c", "force balance and moment about the origin", C1, OK, 10),
+    Case("1c", "the moment balance about particle 2", C1 + """\
+def about(p):
+    return cross(q1 - p, ex1.f1 - m1 * g * ey) + cross(q2 - p, ex1.f2 - m2 * g * ey)
+
+
+answer_1c[2] = sp.Eq(m1 * cross(q1 - q2, a1), about(q2))
+""", OK, 10),
     Case("1c", "spatial form d/dt (M V) = F", SPATIAL + """\
 answer_1c = sp.Eq((M * V).diff(t), F)
 """, OK, 10),
@@ -539,6 +628,9 @@ answer_1c = list(M * V.diff(t) - F)
         "cross(q2, ex1.f2 - m2 * g * ey)", "cross(q2, -m2 * g * ey)"), W, 0),
     Case("1c", "a rod force λ in it", C1 + "answer_1c[0] = answer_1c[0].lhs + lam\n", W, 0,
          says='no multiplier'),
+    Case("1c", "the moment balance multiplied by cos θ", C1 + """\
+answer_1c[2] = c * (answer_1c[2].lhs - answer_1c[2].rhs)
+""", W, 0, says="At θ = π/2 your equations do not determine ẍ1, θ̈ (multiplied by cos θ?)"),
     Case("1c", "a 2×2 matrix", C1 + "answer_1c = sp.Matrix([[1, 0], [0, 1]]) * answer_1c[0].lhs\n",
          W, 0, says="2×2 Matrix"),
     Case("1c", "a Python string", 'answer_1c = "d/dt (M V) = F"\n', W, 0),
@@ -634,6 +726,16 @@ answer_1e = {"a": answer_1a, "c": answer_1c, "c_implies_a": M}
     Case("1e", "None", "answer_1e = None\n", W, 0),
     # ------------------------------------------------------------------ 2a correct
     Case("2a", "Lagrange's equations of (θ, φ, ψ) along the closure", A2, OK, 20),
+    Case("2a", "explicit closure φ(θ), ψ(θ) by atan2 − arccos: the open assembly",
+         A2 + OPEN + "answer_2a = explicit(answer_2a)\n", OK, 20,
+         says="right for the open assembly (at all 23 of its test points); the fingerprints "
+              "test both assemblies"),
+    Case("2a", "uniform slender rods, I_i = m_i L_i²/12 substituted", code(
+        EX2, RODS, ENERGIES, REDUCED.format(dpsi=RIGHT_RATIO), "answer_2a = sp.Eq(tau, torque)\n"),
+        OK, 20, says="Uniform slender rods"),
+    Case("2a", "a plain Symbol('tau') (τ enters without derivatives)", A2 + """\
+answer_2a = answer_2a.subs(tau, sp.Symbol("tau"))
+""", OK, 20),
     Case("2a", "the reduced Lagrangian ½ M(θ) θ̇² − V(θ)", code(
         EX2, ENERGIES, REDUCED.format(dpsi=RIGHT_RATIO), "answer_2a = sp.Eq(tau, torque)\n"),
         OK, 20),
@@ -663,6 +765,19 @@ answer_2a = sp.expand_trig(answer_2a.lhs - answer_2a.rhs)
     Case("2a", "the rocker's potential, point masses", code(
         EX2, POINT_MASS, ENERGIES, SEED_V, REDUCED.format(dpsi=RIGHT_RATIO),
         "answer_2a = sp.Eq(tau, torque)\n"), W, 0, ("2a.rocker_potential",)),
+    Case("2a", "the rocker's potential, uniform rods", code(
+        EX2, RODS, ENERGIES, SEED_V, REDUCED.format(dpsi=RIGHT_RATIO),
+        "answer_2a = sp.Eq(tau, torque)\n"), W, 0, ("2a.rocker_potential",)),
+    Case("2a", "explicit closure with + arccos: the crossed assembly", A2 + CROSSED
+         + "answer_2a = explicit(answer_2a)\n", W, 0, ("2a.other_branch",),
+         says="right for the crossed assembly"),
+    Case("2a", "multiplied by cos θ: τ undetermined at θ = ±π/2", A2 + """\
+answer_2a = sp.cos(th) * (answer_2a.lhs - answer_2a.rhs)
+""", W, 0, says="τ's coefficient in answer_2a is zero at 4 of 42 test points (at θ = π/2 "
+                "(multiplied by cos θ?))"),
+    Case("2a", "point masses with τ doubled: neither model", code(
+        EX2, POINT_MASS, ENERGIES, REDUCED.format(dpsi=RIGHT_RATIO),
+        "answer_2a = sp.Eq(2 * tau, torque)\n"), W, 0, says="it matches neither"),
     Case("2a", "M = T/θ̇²", code(EX2, ENERGIES, REDUCED.format(dpsi=RIGHT_RATIO).replace(
         "2 * reduced", "reduced"), "answer_2a = sp.Eq(tau, torque)\n"), W, 0,
         ("2a.half_inertia",)),
@@ -700,6 +815,24 @@ answer_2a = (answer_2a.lhs - answer_2a.rhs) * (sp.sin(th)**2 + sp.cos(th)**2 - 1
     Case("2a", "a Python string", 'answer_2a = "tau = M*thdd + M\'/2*thd**2 + V\'"\n', W, 0),
     # ------------------------------------------------------------------ 2b correct
     Case("2b", "the nine Newton–Euler equations", B2, OK, 20),
+    Case("2b", "the nine equations with the explicit closure of the open assembly",
+         B2 + OPEN + "answer_2b = [explicit(e) for e in equations]\n", OK, 20,
+         says="τ right for the open assembly (+8)"),
+    Case("2b", "mapping form with an extra key: ignored, with a note", B2 + SOLVED_2B + """\
+answer_2b["comment"] = "solved with LUsolve"
+""", OK, 20, says="Ignored keys, which name no quantity of 2b: comment"),
+    Case("2b", "mapping form: keys spelt τ, FO, f_a, Symbol F_C, and F_B as two components",
+         B2 + SOLVED_2B + """\
+answer_2b = {"τ": x[0], "FO": (x[1], x[2]), "f_a": (x[3], x[4]), "F_Bx": x[5], "F_By": x[6],
+             sp.Symbol("F_C"): [x[7], x[8]]}
+""", OK, 20),
+    Case("2b", "mapping form: a numpy pair and a column [[Fx], [Fy]]", B2 + SOLVED_2B + """\
+import numpy as np
+answer_2b["F_O"] = np.array([x[1], x[2]])
+answer_2b["F_A"] = [[x[3]], [x[4]]]
+""", OK, 20),
+    Case("2b", "uniform slender rods substituted", EX2 + RODS + NE2 + "answer_2b = equations\n",
+         OK, 20, says="Uniform slender rods"),
     Case("2b", "solved: the mapping form (tuple, Matrix and list pairs)", B2 + SOLVED_2B, OK, 20),
     Case("2b", "equations reordered, scaled, as expressions", B2 + """\
 e = [eq.lhs - eq.rhs for eq in equations]
@@ -744,6 +877,15 @@ answer_2b = [equations[0].lhs - equations[0].rhs * fourbar.F_Ox] + equations[1:]
     Case("2b", "mapping form with nan in F_O", B2 + SOLVED_2B + """\
 answer_2b["F_O"] = (sp.nan, x[2])
 """, W, 17, says="nan"),
+    Case("2b", "the nine equations with the explicit closure of the crossed assembly",
+         B2 + CROSSED + "answer_2b = [explicit(e) for e in equations]\n", W, 0,
+         ("2b.other_branch",), says="right for the crossed assembly"),
+    Case("2b", "the rocker's equations multiplied by sin θ", B2 + """\
+answer_2b = equations[:6] + [sp.sin(th) * (e.lhs - e.rhs) for e in equations[6:]]
+""", W, 0, says="(multiplied by sin θ?)"),
+    Case("2b", "a pin-force symbol misspelt F_ox", B2 + """\
+answer_2b = [e.subs(fourbar.F_Ox, sp.Symbol("F_ox")) for e in equations]
+""", W, 0, says="the symbol F_ox — did you mean F_Ox (lib.symbols.fourbar.F_Ox)?"),
     Case("2b", "None", "answer_2b = None\n", W, 0),
     Case("2b", "a number", "answer_2b = 3.14\n", W, 0),
 ]
