@@ -231,3 +231,22 @@ def test_limits_name_the_bad_parameter():
 def test_unavailable_says_how_to_fix_a_missing_bubblewrap(monkeypatch):
     monkeypatch.setattr(isolation.shutil, "which", lambda name: None)
     assert "apt-get install bubblewrap" in isolation._probe()
+
+
+def test_unavailable_says_how_to_fix_missing_cgroups(monkeypatch, tmp_path):
+    monkeypatch.setattr(isolation.Cgroup, "BASE", tmp_path)  # no controllers mounted there
+    message = isolation._probe()
+    assert "cgroup" in message and "memory and pids" in message
+
+
+def test_a_run_sweeps_its_cgroups(tmp_path):
+    """Whatever became of a worker, the run removes its cgroups and what is in them."""
+    cgroup = isolation.Cgroup(f"{isolation.cgroup_prefix('sweep-test')}1", isolation.Limits())
+    sleeper = subprocess.Popen(cgroup.enter_command(["sleep", "60"]))
+    deadline = time.monotonic() + 5
+    while not cgroup.pids() and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert cgroup.pids()
+    assert isolation.sweep(isolation.cgroup_prefix("sweep-test")) == []
+    assert sleeper.wait(timeout=5) == -9
+    assert isolation.run_cgroups(isolation.cgroup_prefix("sweep-test")) == []
