@@ -53,9 +53,13 @@ MAX_NOTEBOOK_BYTES = 50 * 2**20
 #: The longest answer text taken out of a kernel (the wire parser's own limit: a longer one
 #: could not be read anyway). A longer answer costs only itself: the others still come out.
 MAX_ANSWER_CHARS = 1_000_000
-MAX_MESSAGE_BYTES = 64 * 2**20  # a reply with every answer at its limit is ~8 MB; a kernel
+MAX_MESSAGE_BYTES = 16 * 2**20  # a reply with every answer at its limit is ~11 MB; a kernel
 # that sends a message larger than this loses its connection instead of our memory
 _READ_OUT_SECONDS = 10.0  # for one read-out of the answers (our request, not the student's)
+#: All the read-outs after cells together, per notebook: answers that are slow to print (a
+#: student's own sympy class, say) cannot make a notebook cost more than this on top of its
+#: own time limit. Past it, the answers are read once more at the end only.
+READ_OUT_BUDGET = 30.0
 _INTERRUPT_SECONDS = 3.0  # how long an interrupted cell may take to stop before the kill
 _POLL_SECONDS = 0.2
 _ONE_THREAD = {  # one thread each: kernels share the cores
@@ -194,7 +198,7 @@ def _context():
         context.setsockopt(zmq.MAXMSGSIZE, MAX_MESSAGE_BYTES)
         # a few messages buffered, not thousands: a kernel flooding its output channel must
         # not fill the grader's memory (what is dropped is output, which only counts)
-        context.setsockopt(zmq.RCVHWM, 64)
+        context.setsockopt(zmq.RCVHWM, 16)
         # the client connects before the kernel has made its sockets: retry often
         context.setsockopt(zmq.RECONNECT_IVL, 10)
         _CONTEXT.append(context)
@@ -492,7 +496,7 @@ def _run(kernel, cells, result, timeout, cell_timeout, max_output_bytes, startup
     output = 0
     stopped = None  # why the notebook stopped early, if it did
     unrun: dict = {}  # answer name -> the first cell that assigns it and was not run
-    alive, reliable = True, True  # reliable: every read-out so far came back whole
+    alive, read_out_time = True, 0.0
     for index, (number, source) in enumerate(cells):
         remaining = deadline - time.monotonic()
         if remaining <= 0:
@@ -507,8 +511,14 @@ def _run(kernel, cells, result, timeout, cell_timeout, max_output_bytes, startup
         if outcome.error:
             result.errors.append(f"{where}: {outcome.error}")
         if outcome.status == "done":
+            if read_out_time > READ_OUT_BUDGET:
+                continue  # the answers are read at the end
+            began = time.monotonic()
             alive, ok = _read_out(kernel, entries, result)
-            reliable = reliable and ok
+            read_out_time += time.monotonic() - began
+            if read_out_time > READ_OUT_BUDGET:
+                result.errors.append(f"reading the answers out after each cell took more "
+                                     f"than {READ_OUT_BUDGET:g} s; they are read at the end")
             if not alive:
                 stopped = "the kernel died while the answers were read out"
                 _mark_unrun(cells[index + 1:], unrun)
@@ -535,7 +545,6 @@ def _run(kernel, cells, result, timeout, cell_timeout, max_output_bytes, startup
         break
     if alive:
         alive, ok = _read_out(kernel, entries, result)
-        reliable = reliable and ok
         if alive and not ok:
             _read_out_one_by_one(kernel, entries, result)
     _finish(result, entries, stopped, unrun)
