@@ -515,10 +515,10 @@ class Sandbox:
         self._wait_for_placeholder()
 
     def kernel_request(self, connection_file: str, address_space: int, cpu_seconds: int,
-                       file_size: int) -> dict:
+                       file_size: int, output: int) -> dict:
         """What the zygote needs to fork this sandbox's kernel (paths as the kernel sees
         them)."""
-        return {"isolate": True, "init_pid": self.init_pid,
+        return {"isolate": True, "init_pid": self.init_pid, "output": output,
                 "cgroup_procs": [str(f) for f in self.cgroup.procs_files()],
                 "seccomp": seccomp_filter().hex(), "connection_file": connection_file,
                 "log": f"{INSIDE_KERNEL}/kernel.log", "cwd": INSIDE_HOME, "env": self.env,
@@ -653,12 +653,13 @@ class Unisolated(Sandbox):
             Path(self.host_path(folder)).mkdir(parents=True, exist_ok=True)
 
     def kernel_request(self, connection_file: str, address_space: int, cpu_seconds: int,
-                       file_size: int) -> dict:
+                       file_size: int, output: int) -> dict:
         env = {key: (value if key == "PATH" else
                      value.replace(INSIDE_HOME, self.host_path(INSIDE_HOME))
                      .replace("/tmp", self.host_path("/tmp")))
                for key, value in self.env.items()}
-        return {"isolate": False, "connection_file": self.host_path(connection_file),
+        return {"isolate": False, "output": output,
+                "connection_file": self.host_path(connection_file),
                 "log": self.host_path(f"{INSIDE_KERNEL}/kernel.log"),
                 "cwd": self.host_path(INSIDE_HOME), "env": env,
                 "address_space": address_space, "cpu_seconds": cpu_seconds,

@@ -44,6 +44,7 @@ from itertools import count
 from pathlib import Path
 
 from lib.grading import isolation
+from lib.grading.zygote import OUTPUT_CAPPED
 from lib.homework import PARTS
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -139,6 +140,10 @@ def parse_read_out(value) -> dict:
         return {"error": f"too large: its text has {node.elts[0].value:,} characters "
                          f"(at most {MAX_ANSWER_CHARS:,}); simplify it"}
     return {"error": "the kernel's reply was not readable"}
+
+
+def _error_of(content: dict) -> str:
+    return f"{str(content.get('ename', '?'))[:80]}: {str(content.get('evalue', ''))[:300]}"
 
 
 def _output_size(msg_type: str, content: dict) -> int:
@@ -280,8 +285,9 @@ class _Kernel:
     """One kernel in its sandbox, driven request by request."""
 
     def __init__(self, edition: Path, limits: isolation.Limits, cpu_seconds: int,
-                 isolate: bool):
+                 isolate: bool, output: int = 10_000_000):
         kind = isolation.Sandbox if isolate else isolation.Unisolated
+        self.output = output
         self.edition = edition
         self.sandbox = kind(edition, limits, dict(KERNEL_ENV),
                             name=f"{isolation.cgroup_prefix()}{os.getpid()}-{next(_NAMES)}")
@@ -308,7 +314,7 @@ class _Kernel:
             self.sandbox.start({connection: json.dumps(info).encode()})
             self.sandbox.watch(zygote.spawn(self.sandbox.kernel_request(
                 connection, limits.address_space or limits.memory, self.cpu_seconds,
-                limits.file_size)))
+                limits.file_size, self.output + 1)))  # one past ours: the runner names it
         except (RuntimeError, OSError, ValueError, isolation.CgroupError) as error:
             return f"the sandbox could not be started: {error}"
         self.client = BlockingKernelClient(context=_context())
@@ -334,45 +340,60 @@ class _Kernel:
     def execute(self, code: str, seconds: float, output_budget: float,
                 user_expressions: dict | None = None) -> tuple[_Outcome, int]:
         """Run ``code``; return how it ended (with the shell reply) and how much output it
-        made. Stops waiting at ``seconds`` or when the output exceeds ``output_budget``."""
+        made. Stops waiting at ``seconds`` or when the output exceeds ``output_budget``.
+
+        The request is done when its reply comes on the shell channel (which carries the
+        error's name and message too). The output channel is read meanwhile only to count the
+        output: it may drop messages when a kernel floods it, so nothing waits on it."""
+        import zmq
+
         deadline = time.monotonic() + seconds
         msg_id = self.client.execute(code, silent=False, store_history=False,
                                      allow_stdin=False, stop_on_error=False,
                                      user_expressions=user_expressions or {})
-        size, error, idle, reply = 0, None, False, None
-        while not (idle and reply is not None):
+        shell, iopub = self.client.shell_channel, self.client.iopub_channel
+        poller = zmq.Poller()
+        poller.register(shell.socket, zmq.POLLIN)
+        poller.register(iopub.socket, zmq.POLLIN)
+        size, error = 0, None
+        while True:
             remaining = deadline - time.monotonic()
             if remaining <= 0:
-                return _Outcome("timeout", error, reply), size
-            if not idle:
-                channel = self.client.get_iopub_msg
-            else:  # the reply is sent before the kernel goes idle: it is waiting for us
-                channel = self.client.get_shell_msg
-            try:
-                msg = channel(timeout=min(_POLL_SECONDS, remaining))
-            except queue.Empty:
+                return _Outcome("timeout", error), size
+            ready = dict(poller.poll(int(min(_POLL_SECONDS, remaining) * 1000) + 1))
+            if not ready:
                 if not self.alive():
-                    return _Outcome("died", error, reply), size
+                    return _Outcome("died", error), size
                 continue
-            except Exception:  # a message that does not even deserialize: not ours to read
-                continue
-            parent = msg.get("parent_header") if isinstance(msg, dict) else None
-            if not isinstance(parent, dict) or parent.get("msg_id") != msg_id:
-                continue
-            kind, content = msg.get("msg_type"), msg.get("content")
-            if not isinstance(content, dict):  # the kernel holds the key: it could send anything
-                content = {}
-            if kind == "execute_reply":
-                reply = content
-            elif kind == "status" and content.get("execution_state") == "idle":
-                idle = True
-            else:
-                size += _output_size(kind, content)
+            if iopub.socket in ready:
+                kind, content = self._message(iopub, msg_id)
+                size += _output_size(kind, content) if kind else 0
                 if kind == "error":
-                    error = f"{content.get('ename', '?')}: {str(content.get('evalue', ''))[:300]}"
+                    error = _error_of(content)
                 if size > output_budget:
-                    return _Outcome("output", error, reply), size
-        return _Outcome("done", error, reply), size
+                    return _Outcome("output", error), size
+            if shell.socket in ready:
+                kind, content = self._message(shell, msg_id)
+                if kind == "execute_reply":
+                    if content.get("status") == "error":
+                        error = _error_of(content)
+                    return _Outcome("done", error, content), size
+
+    @staticmethod
+    def _message(channel, msg_id) -> tuple[str | None, dict]:
+        """One message of ``channel`` if it answers ``msg_id``: (type, content); else
+        (None, {}). The kernel holds the key, so it could send anything: nothing is assumed."""
+        try:
+            msg = channel.get_msg(timeout=0)
+        except queue.Empty:
+            return None, {}
+        except Exception:  # a message that does not even deserialize: not ours to read
+            return None, {}
+        parent = msg.get("parent_header") if isinstance(msg, dict) else None
+        if not isinstance(parent, dict) or parent.get("msg_id") != msg_id:
+            return None, {}
+        content = msg.get("content")
+        return str(msg.get("msg_type")), content if isinstance(content, dict) else {}
 
     def interrupt(self) -> bool:
         """Interrupt the running cell; True if the kernel answers again, False after a kill.
@@ -463,7 +484,8 @@ def run_submission(path, *, timeout: float = 120.0, cell_timeout: float = 60.0,
         limits = isolation.Limits(memory=int(memory_bytes),
                                   address_space=int(memory_bytes) - 64 * 2**20)
         kernel = _Kernel(_edition_copy(Path(edition) if edition else ROOT), limits,
-                         cpu_seconds=int(timeout + startup_timeout + 30), isolate=isolate)
+                         cpu_seconds=int(timeout + startup_timeout + 30), isolate=isolate,
+                         output=max_output_bytes)
         _run(kernel, cells, result, timeout, cell_timeout, max_output_bytes, startup_timeout,
              on_kernel)
     except Exception as error:  # the grader's own failure: reported, never raised
@@ -508,7 +530,9 @@ def _run(kernel, cells, result, timeout, cell_timeout, max_output_bytes, startup
         outcome, size = kernel.execute(source, seconds, max_output_bytes - output)
         output += size
         where = f"cell {number} `{_snippet(source)}`"
-        if outcome.error:
+        if outcome.status == "done" and OUTPUT_CAPPED in (outcome.error or ""):
+            outcome.status = "output"  # the kernel refused the rest at its source
+        if outcome.error and outcome.status != "output":
             result.errors.append(f"{where}: {outcome.error}")
         if outcome.status == "done":
             if read_out_time > READ_OUT_BUDGET:
@@ -557,12 +581,13 @@ def _mark_unrun(cells, unrun: dict):
                 unrun.setdefault(name, number)
 
 
-def _read_out(kernel, entries: dict, result: Submission, names=ANSWER_NAMES) -> tuple[bool, bool]:
+def _read_out(kernel, entries: dict, result: Submission, names=ANSWER_NAMES,
+              seconds: float = _READ_OUT_SECONDS) -> tuple[bool, bool]:
     """Ask the kernel for the answers ``names`` (out of band: the reply's user expressions)
     and merge them into ``entries``. (alive, complete): whether the kernel still runs, and
     whether every answer came back."""
     expressions = {name: read_out_expression(name) for name in names}
-    outcome, _ = kernel.execute("", _READ_OUT_SECONDS, float("inf"), expressions)
+    outcome, _ = kernel.execute("", seconds, float("inf"), expressions)
     if outcome.status != "done" or not isinstance(outcome.reply, dict):
         result.errors.append(f"reading the answers out failed ({outcome.status})")
         if outcome.status == "died":
@@ -582,8 +607,13 @@ def _read_out(kernel, entries: dict, result: Submission, names=ANSWER_NAMES) -> 
 def _read_out_one_by_one(kernel, entries: dict, result: Submission):
     """After a read-out that failed: each answer alone, so that one that cannot be read out
     (too slow, too large) costs only itself."""
+    deadline = time.monotonic() + 2 * _READ_OUT_SECONDS  # for all of them together
     for name in ANSWER_NAMES:
-        alive, _ = _read_out(kernel, entries, result, (name,))
+        remaining = deadline - time.monotonic()
+        if remaining <= 0:
+            result.errors.append("no time was left to read the remaining answers one by one")
+            return
+        alive, _ = _read_out(kernel, entries, result, (name,), min(_READ_OUT_SECONDS, remaining))
         if not alive:
             return
 

@@ -136,6 +136,39 @@ def set_limits(address_space: int, cpu_seconds: int, file_size: int) -> None:
     resource.setrlimit(resource.RLIMIT_CPU, (cpu_seconds, cpu_seconds + 5))
 
 
+#: How a print past the output cap fails (the runner recognises it: "enormous output").
+OUTPUT_CAPPED = "sandbox: more than"
+
+
+def cap_output(limit: int) -> None:
+    """Refuse output beyond ``limit`` characters at its source. ipykernel sends what a cell
+    prints in one message per flush, which a printing loop makes hundreds of MB long — more
+    than the runner reads (a message that large drops the connection), so it could not count
+    it. This is not a boundary (the student's code can undo it; then the cell's time limit and
+    the cgroup's memory end the flood): it makes the usual case quick and its reason plain."""
+    from ipykernel.iostream import OutStream
+    from ipykernel.zmqshell import ZMQDisplayPublisher
+
+    written = [0]
+
+    def spend(size):
+        written[0] += size
+        if written[0] > limit:
+            raise OSError(f"{OUTPUT_CAPPED} {limit} characters of output")
+
+    write, publish = OutStream.write, ZMQDisplayPublisher.publish
+
+    def capped_write(self, string):
+        spend(len(string) if isinstance(string, str) else 0)
+        return write(self, string)
+
+    def capped_publish(self, data, *args, **kwargs):
+        spend(sum(len(str(v)) for v in data.values()) if isinstance(data, dict) else 0)
+        return publish(self, data, *args, **kwargs)
+
+    OutStream.write, ZMQDisplayPublisher.publish = capped_write, capped_publish
+
+
 def _kernel(request: dict, seccomp: bytes) -> None:
     """The grandchild: its own session, nothing inherited, the limits; then the kernel."""
     os.setsid()  # its own process group: interrupted and killed as one
@@ -157,6 +190,7 @@ def _kernel(request: dict, seccomp: bytes) -> None:
     app = IPKernelApp.instance()
     app.initialize(["-f", request["connection_file"], "--HistoryManager.enabled=False",
                     "--HistoryManager.hist_file=:memory:", "--IPKernelApp.quiet=True"])
+    cap_output(request["output"])
     app.start()
 
 
