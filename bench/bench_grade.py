@@ -15,6 +15,7 @@ that the figures say where the time goes.
 from __future__ import annotations
 
 import itertools
+import os
 import subprocess
 import sys
 import tempfile
@@ -31,6 +32,9 @@ import submissions  # noqa: E402
 from answers import CORPUS  # noqa: E402
 
 COUNT, JOBS, TIMEOUT = 50, 2, 20  # seconds per notebook: the endless loop costs this
+#: ``BENCH_GRADE_CLASS=500 python3 -m lib.tasks bench grade`` grades a class of 500 instead
+#: (the issue's "500 in 10 minutes"; its baseline run then takes as long again)
+COUNT = int(os.environ.get("BENCH_GRADE_CLASS", COUNT))
 HOSTILE = ("endless_loop", "exception", "reads_files", "enormous_output", "not_a_notebook")
 WRONG = 7
 # 1d and 1e re-define answer_1a ... answer_1c: they go first, so that a wrong 1a stays wrong
@@ -61,12 +65,12 @@ def _class(folder: Path, every_form: bool) -> list[Path]:
     return [submissions.write(n, folder, ROOT, mark) for n in notebooks]
 
 
-def _grade(folder: Path) -> float:
+def _grade(folder: Path, *options: str) -> float:
     out = folder.parent / "grades.csv"
     start = time.perf_counter()
     subprocess.run([sys.executable, "-m", "lib.grade", str(folder), "--out", str(out),
-                    "--jobs", str(JOBS), "--timeout", str(TIMEOUT)], cwd=ROOT, check=True,
-                   capture_output=True)
+                    "--jobs", str(JOBS), "--timeout", str(TIMEOUT), *options], cwd=ROOT,
+                   check=True, capture_output=True)
     return time.perf_counter() - start
 
 
@@ -170,12 +174,16 @@ def measure(repeat: int) -> list[Row]:
         folder.mkdir()
         paths = _class(folder, every_form=False)
         graded = sorted(_grade(folder) for _ in range(repeat))[repeat // 2]
+        unisolated = _grade(folder, "--unsafe-no-isolation")
         plain, _ = timed(lambda: _execute_plainly(paths), 1)
         bare, _ = timed(_bare_kernel, max(repeat, 3))
         rows = [
-            Row(f"grade {COUNT} submissions, CLI, {JOBS} workers (target 60 s)", graded, repeat,
+            Row(f"grade {COUNT} submissions, CLI, {JOBS} workers (target {COUNT * 1.2:g} s)",
+                graded, repeat,
                 f"execute them plainly (nbclient, {JOBS} at a time)", plain,
                 f"--timeout {TIMEOUT}; {len(HOSTILE)} hostile incl. an endless loop"),
+            Row(f"grade {COUNT} submissions, CLI, {JOBS} workers", graded, repeat,
+                "the same without the sandbox (--unsafe-no-isolation)", unisolated),
             Row(f"grade {COUNT} submissions, CLI, {JOBS} workers", graded, repeat,
                 "start and stop a bare kernel", bare),
         ]
