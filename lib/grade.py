@@ -2,32 +2,38 @@
 
     python -m lib.grade SUBMISSIONS... --out grades.csv [--feedback grades.json]
                         [--jobs N] [--timeout S] [--cell-timeout S] [--memory MB]
+                        [--unsafe-no-isolation]
 
-SUBMISSIONS are notebooks or folders (every ``*.ipynb`` directly inside, sorted); the student
-id is the file name without ``.ipynb``. Each notebook runs in a fresh sandboxed kernel
-(:mod:`lib.grading.runner`); its answers are graded by the grader's own checker against the
-repository's fingerprints (:func:`lib.grading.checks.grade`) — nothing of the submission but
-its answers' text is used. Notebooks are graded in parallel worker processes, each with a hard
-time limit: a worker that crashes or hangs is killed and replaced, and its notebook gets zero
-with the reason.
+SUBMISSIONS are notebooks or folders of them (:mod:`lib.grading.roster`: every entry of a
+folder is graded or listed with the reason it is not — links are never followed; the student
+id is the file name without ``.ipynb``, in any case). Each notebook runs in a fresh kernel in
+the operating system's sandbox (:mod:`lib.grading.runner`, :mod:`lib.grading.isolation`); its
+answers come out as text, and each is parsed and graded by the grader's own checker against
+the repository's fingerprints in a child process with memory and time limits
+(:mod:`lib.grading.judge`) — nothing of the submission but its answers' text is used.
+Notebooks are graded in parallel worker processes, each with a hard time limit: a worker that
+crashes or hangs is killed and replaced, and its notebook gets zero with the reason.
 
 The CSV has one row per student: ``student``, the points of each part (``1a`` ... ``2b``),
 ``total``, ``review`` (the parts whose verdict is *undecided*: a person should look) and
 ``errors`` (short). The JSON (``--feedback``; by default next to the CSV) has, per student and
 part, the verdict (``correct``, ``wrong``, ``undecided``, or ``missing`` when no answer could be
-taken out), points, max_points, feedback and mistakes, and the student's run errors.
+taken out), points, max_points, feedback and mistakes, the student's run errors, the files
+skipped, and the settings. Both are always written whole (:mod:`lib.grading.report`).
 
 A broken submission is a grading result, not a failure: the exit status is 0 unless the
-command itself is misused (2, with a message naming the argument).
+command itself is misused (2, with a message naming the argument) or the sandbox cannot be
+made here (3, with what is missing; ``--unsafe-no-isolation`` grades without it, which is only
+for trying the grader on one's own notebooks).
 """
 
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import os
 import queue
+import resource
 import selectors
 import signal
 import subprocess
@@ -37,6 +43,8 @@ import threading
 import time
 from pathlib import Path
 
+from lib.grading import report, roster
+from lib.grading.judge import DEFAULT_SECONDS as JUDGE_SECONDS
 from lib.homework import PARTS
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -63,7 +71,8 @@ def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="python -m lib.grade", description=__doc__.splitlines()[0],
         epilog="Exit status 0 even when submissions are broken (that is a grade); "
-               "2 for a usage error.")
+               "2 for a usage error; 3 when the sandbox cannot be made here (the message "
+               "says what is missing).")
     parser.add_argument("submissions", nargs="+", metavar="SUBMISSIONS",
                         help="notebooks (.ipynb) or folders of them")
     parser.add_argument("--out", required=True, type=Path, help="the CSV to write")
@@ -79,69 +88,31 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--memory", type=_positive(int, "a whole number of MB"), default=2048,
                         help="memory (address space) of one notebook's kernel, MB (default "
                              "2048; the kernel itself takes about 800)")
+    parser.add_argument("--unsafe-no-isolation", action="store_true",
+                        help="grade without the operating-system sandbox (bubblewrap, cgroups): "
+                             "only for trying the grader on your own notebooks; a submission "
+                             "could then read or change anything this user can")
     return parser
 
 
-def find_submissions(arguments) -> tuple[list[Path], list[str]]:
-    """The notebooks the arguments name, and the arguments that name nothing."""
-    found, problems = [], []
-    for argument in arguments:
-        path = Path(argument)
-        if path.is_dir():
-            notebooks = sorted(p for p in path.glob("*.ipynb") if p.is_file())
-            if not notebooks:
-                problems.append(f"no .ipynb files in the folder {argument}")
-            found.extend(notebooks)
-        elif path.is_file():
-            found.append(path)
-        else:
-            problems.append(f"no such file or folder: {argument}")
-    return found, problems
-
-
-def student_ids(paths: list[Path]) -> list[str]:
-    """File names without .ipynb; where two coincide, the relative paths tell them apart."""
-    stems = [p.stem for p in paths]
-    return [p.stem if stems.count(p.stem) == 1 else str(p.with_suffix("")) for p in paths]
-
-
 # ----------------------------------------------------------------------------- one notebook
-def grade_notebook(path, *, timeout: float, cell_timeout: float, memory_mb: int, checker,
-                   fingerprints, on_kernel=None) -> dict:
-    """Run one notebook and grade its answers: the record the CSV and JSON are made of."""
+def grade_notebook(path, *, timeout: float, cell_timeout: float, memory_mb: int, judge,
+                   isolate: bool = True, on_kernel=None) -> dict:
+    """Run one notebook and grade its answers' texts with ``judge`` (a
+    :class:`lib.grading.judge.Judge`): the record the CSV and JSON are made of."""
     from lib.grading.runner import run_submission
 
     submission = run_submission(path, timeout=timeout, cell_timeout=cell_timeout,
-                                memory_bytes=memory_mb * 2**20, on_kernel=on_kernel)
+                                memory_bytes=memory_mb * 2**20, isolate=isolate,
+                                on_kernel=on_kernel)
     parts = {}
     for key in PART_KEYS:
         name = f"answer_{key}"
         if name in submission.texts:
-            parts[key] = _grade_text(checker, key, submission.texts[name], fingerprints)
+            parts[key] = judge.grade(key, submission.texts[name])
         else:
             parts[key] = _zero(key, "missing", submission.reasons.get(name, "missing"))
     return _record(submission.student_id, path, parts, submission.errors, submission.elapsed)
-
-
-def _grade_text(checker, key, text, fingerprints) -> dict:
-    from lib.grading import wire
-
-    try:
-        answer = wire.loads(text)
-    except wire.WireError as error:
-        return _zero(key, "missing", f"answer_{key}: {error}")
-    return _grade_part(checker, key, answer, fingerprints)
-
-
-def _grade_part(checker, key, answer, fingerprints) -> dict:
-    try:
-        result = checker.grade(key, answer, fingerprints)
-        return {"verdict": str(result.verdict), "points": float(result.points),
-                "max_points": int(result.max_points), "feedback": str(result.feedback),
-                "mistakes": [str(m) for m in result.mistakes]}
-    except Exception as error:  # a checker bug must not cost the student: a person decides
-        return _zero(key, "undecided", f"the checker failed on this answer "
-                                       f"({type(error).__name__}: {str(error)[:200]})")
 
 
 def _zero(key, verdict, feedback) -> dict:
@@ -166,27 +137,34 @@ def failed_record(student, path, reason) -> dict:
 # ----------------------------------------------------------------------------- workers
 def _worker_main(argv) -> int:
     """A worker process: read notebook paths (JSON lines) on stdin, answer ``RESULT {json}``
-    lines on stdout. Anything else it prints goes to stderr, so it cannot corrupt the reply."""
+    lines on stdout. Anything else it prints goes to stderr, so it cannot corrupt the reply.
+    Its answers are judged by one :class:`~lib.grading.judge.Judge` (a server it starts)."""
+    from lib.grading.judge import Judge
+
     parser = argparse.ArgumentParser(prog="python -m lib.grade --worker")
     parser.add_argument("--timeout", type=float, required=True)
     parser.add_argument("--cell-timeout", type=float, required=True)
     parser.add_argument("--memory", type=int, required=True)
+    parser.add_argument("--unsafe-no-isolation", action="store_true")
     options = parser.parse_args(argv)
+    # the worker reads what kernels send (bounded messages, bounded queues): should that ever
+    # grow past this, the worker fails alone and the pool gives its notebook zero with the reason
+    limit = max(4096, options.memory + 1024) * 2**20
+    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     replies = os.fdopen(os.dup(sys.stdout.fileno()), "w", buffering=1)
     sys.stdout = sys.stderr
-    from lib.grading import checks
+    with Judge(log=sys.stderr) as judge:
+        for line in sys.stdin:
+            path = json.loads(line)
 
-    fingerprints = checks.load_fingerprints()
-    for line in sys.stdin:
-        path = json.loads(line)
+            def on_kernel(pid):
+                replies.write(f"{_KERNEL}{pid}\n")
 
-        def on_kernel(pid):
-            replies.write(f"{_KERNEL}{pid}\n")
-
-        record = grade_notebook(path, timeout=options.timeout, cell_timeout=options.cell_timeout,
-                                memory_mb=options.memory, checker=checks,
-                                fingerprints=fingerprints, on_kernel=on_kernel)
-        replies.write(_RESULT + json.dumps(record) + "\n")
+            record = grade_notebook(path, timeout=options.timeout,
+                                    cell_timeout=options.cell_timeout, memory_mb=options.memory,
+                                    judge=judge, isolate=not options.unsafe_no_isolation,
+                                    on_kernel=on_kernel)
+            replies.write(_RESULT + json.dumps(record) + "\n")
     return 0
 
 
@@ -194,20 +172,23 @@ class WorkerFailed(Exception):
     pass
 
 
-def worker_command(timeout: float, cell_timeout: float, memory_mb: int) -> list[str]:
+def worker_command(timeout: float, cell_timeout: float, memory_mb: int,
+                   unsafe: bool = False) -> list[str]:
     return [sys.executable, "-m", "lib.grade", "--worker", "--timeout", str(timeout),
-            "--cell-timeout", str(cell_timeout), "--memory", str(memory_mb)]
+            "--cell-timeout", str(cell_timeout), "--memory", str(memory_mb),
+            *(["--unsafe-no-isolation"] if unsafe else [])]
 
 
 class _Worker:
     """One worker process, its kernel's pid, and line-by-line replies with a deadline."""
 
-    def __init__(self, timeout: float, cell_timeout: float, memory_mb: int, log):
+    def __init__(self, timeout: float, cell_timeout: float, memory_mb: int, log,
+                 unsafe: bool = False):
         env = dict(os.environ)
         # the workers import this very lib, wherever it is
         env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")]))
         self.process = subprocess.Popen(
-            worker_command(timeout, cell_timeout, memory_mb), stdin=subprocess.PIPE,
+            worker_command(timeout, cell_timeout, memory_mb, unsafe), stdin=subprocess.PIPE,
             stdout=subprocess.PIPE, stderr=log, cwd=ROOT, env=env,
             start_new_session=True)  # its own process group: killed as one
         self.selector = selectors.DefaultSelector()
@@ -273,12 +254,14 @@ class _Worker:
 
 def hard_limit(timeout: float) -> float:
     """Seconds the pool grants one notebook before killing its worker: the notebook's limit,
-    the kernel's start, the read-outs and the grading, with room for a loaded machine."""
-    return 2 * timeout + 180.0
+    the kernel's start, the read-outs and the grading (each part's judge may take its own
+    limit), with room for a loaded machine."""
+    return 2 * timeout + 180.0 + len(PART_KEYS) * JUDGE_SECONDS
 
 
 def grade_all(paths: list[Path], ids: list[str], *, jobs: int, timeout: float,
-              cell_timeout: float, memory_mb: int = 2048, progress=None) -> list[dict]:
+              cell_timeout: float, memory_mb: int = 2048, unsafe: bool = False,
+              progress=None) -> list[dict]:
     """Grade every notebook with ``jobs`` worker processes; records in the order of ``paths``."""
     todo: queue.Queue = queue.Queue()
     for index in range(len(paths)):
@@ -295,7 +278,7 @@ def grade_all(paths: list[Path], ids: list[str], *, jobs: int, timeout: float,
                 break
             try:
                 if worker is None:
-                    worker = _Worker(timeout, cell_timeout, memory_mb, log)
+                    worker = _Worker(timeout, cell_timeout, memory_mb, log, unsafe)
                 record = worker.grade(paths[index], hard_limit(timeout))
                 record["student"] = ids[index]
             except (WorkerFailed, OSError, ValueError) as error:
@@ -309,37 +292,44 @@ def grade_all(paths: list[Path], ids: list[str], *, jobs: int, timeout: float,
         if worker is not None:
             worker.close()
 
-    threads = [threading.Thread(target=slot, daemon=True) for _ in range(min(jobs, len(paths)))]
-    for thread in threads:
-        thread.start()
-    for thread in threads:
-        thread.join()
-    log.close()
+    from lib.grading import isolation
+
+    # the workers' sandboxes are named after this run, so that whatever becomes of a worker
+    # (killed at the hard limit, crashed), nothing of them outlives the run
+    run = f"{os.getpid()}x{time.monotonic_ns() % 10**6}"
+    previous = os.environ.get(isolation.RUN_VARIABLE)
+    os.environ[isolation.RUN_VARIABLE] = run
+    try:
+        threads = [threading.Thread(target=slot, daemon=True)
+                   for _ in range(min(jobs, len(paths)))]
+        for thread in threads:
+            thread.start()
+        for thread in threads:
+            thread.join()
+    finally:
+        if previous is None:
+            os.environ.pop(isolation.RUN_VARIABLE, None)
+        else:
+            os.environ[isolation.RUN_VARIABLE] = previous
+        log.close()
+        left = isolation.sweep(isolation.cgroup_prefix(run))
+    if left:
+        print(f"warning: could not remove the cgroups {left}", file=sys.stderr)
     return records
 
 
-# ----------------------------------------------------------------------------- the outputs
+# ----------------------------------------------------------------------------- the command
+UNSAFE_WARNING = "WARNING: graded without isolation (--unsafe-no-isolation)"
+
+
 def _points(value: float) -> str:
     return f"{value:g}"
 
 
-def write_csv(path: Path, records: list[dict]) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "w", newline="", encoding="utf-8") as out:
-        writer = csv.writer(out)
-        writer.writerow(["student", *PART_KEYS, "total", "review", "errors"])
-        for r in records:
-            errors = "; ".join(r["errors"])
-            writer.writerow([r["student"], *(_points(r["parts"][k]["points"]) for k in PART_KEYS),
-                             _points(r["total"]), " ".join(r["review"]),
-                             errors if len(errors) <= 200 else errors[:197] + "..."])
+def _isolation_problem() -> str | None:
+    from lib.grading import isolation
 
-
-def write_json(path: Path, records: list[dict], settings: dict) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    document = {"max_points": MAX_POINTS, "settings": settings,
-                "students": {r["student"]: r for r in records}}
-    path.write_text(json.dumps(document, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
+    return isolation.unavailable()
 
 
 def main(argv=None) -> int:
@@ -348,38 +338,67 @@ def main(argv=None) -> int:
         return _worker_main(argv[1:])
     parser = _parser()
     args = parser.parse_args(argv)
-    paths, problems = find_submissions(args.submissions)
-    if problems and not paths:
-        parser.error("SUBMISSIONS: " + "; ".join(problems))
     if args.out.is_dir():
         parser.error(f"--out: {args.out} is a folder; give the CSV file to write")
+    unsafe = args.unsafe_no_isolation
+    from lib.grading.runner import MAX_NOTEBOOK_BYTES
+
+    with tempfile.TemporaryDirectory(prefix="grade-") as private:  # mode 0700: the grader's
+        found = roster.collect(args.submissions, Path(private), MAX_NOTEBOOK_BYTES)
+        if not found.entries:
+            parser.error(report.visible("SUBMISSIONS: " + "; ".join(
+                found.problems or ["nothing to grade"])))
+        problem = _isolation_problem()
+        if problem and not unsafe:
+            print(f"cannot grade: {problem}. Fix that, or pass --unsafe-no-isolation to grade "
+                  "without isolation (unsafe with students' code).", file=sys.stderr)
+            return 3
+        if unsafe:
+            print(f"{UNSAFE_WARNING}: the students' code runs with this user's rights",
+                  file=sys.stderr)
+        for warning in found.problems + [f"skipped {s}" for s in found.skipped]:
+            print(report.visible(f"warning: {warning}"), file=sys.stderr)
+        records = _grade(found, args, unsafe)
     feedback = args.feedback or args.out.with_suffix(".json")
     cell_timeout = min(args.cell_timeout or args.timeout, args.timeout)
-    for problem in problems:
-        print(f"warning: {problem}", file=sys.stderr)
-    ids = student_ids(paths)
-    start = time.monotonic()
-    done = [0]
+    report.write_csv(args.out, records, notice=UNSAFE_WARNING if unsafe else None)
+    report.write_json(feedback, records, {
+        "timeout": args.timeout, "cell_timeout": cell_timeout, "memory_mb": args.memory,
+        "jobs": args.jobs, "isolation": not unsafe}, skipped=found.skipped)
+    totals = [r["total"] for r in records]
+    review = sum(len(r["review"]) for r in records)
+    broken = sum(1 for r in records if r["errors"])
+    print(f"graded {len(records)} submissions: mean {sum(totals) / len(totals):.1f}/"
+          f"{records[0]['max_total']}, {broken} with errors, {review} parts to review -> "
+          f"{report.visible(args.out)}, {report.visible(feedback)}")
+    return 0
+
+
+def _grade(found, args, unsafe: bool) -> list[dict]:
+    """Records in the roster's order: the accepted entries graded by the pool, the refused
+    ones zero with the reason."""
+    cell_timeout = min(args.cell_timeout or args.timeout, args.timeout)
+    accepted = [e for e in found.entries if e.copy is not None]
+    start, done = time.monotonic(), [0]
 
     def progress(record):
         done[0] += 1
         flag = f"  [{'; '.join(record['errors'])[:70]}]" if record["errors"] else ""
-        print(f"[{done[0]}/{len(paths)}] {record['student']}: {_points(record['total'])}/"
-              f"{record['max_total']}{flag}", flush=True)
+        print(report.visible(f"[{done[0]}/{len(accepted)}] {record['student']}: "
+                             f"{_points(record['total'])}/{record['max_total']}{flag}"),
+              flush=True)
 
-    records = grade_all(paths, ids, jobs=args.jobs, timeout=args.timeout,
-                        cell_timeout=cell_timeout, memory_mb=args.memory, progress=progress)
-    write_csv(args.out, records)
-    write_json(feedback, records, {"timeout": args.timeout, "cell_timeout": cell_timeout,
-                                   "memory_mb": args.memory, "jobs": args.jobs})
-    elapsed = time.monotonic() - start
-    totals = [r["total"] for r in records]
-    review = sum(len(r["review"]) for r in records)
-    broken = sum(1 for r in records if r["errors"])
-    print(f"graded {len(records)} submissions in {elapsed:.1f} s: mean "
-          f"{sum(totals) / len(totals):.1f}/{records[0]['max_total']}, {broken} with errors, "
-          f"{review} parts to review -> {args.out}, {feedback}")
-    return 0
+    graded = iter(grade_all([e.copy for e in accepted], [e.student for e in accepted],
+                            jobs=args.jobs, timeout=args.timeout, cell_timeout=cell_timeout,
+                            memory_mb=args.memory, unsafe=unsafe, progress=progress))
+    records = []
+    for entry in found.entries:
+        record = next(graded) if entry.copy is not None \
+            else failed_record(entry.student, entry.source, entry.reason)
+        record["file"] = entry.source  # not the private copy
+        records.append(record)
+    print(f"{len(accepted)} notebooks run in {time.monotonic() - start:.1f} s", flush=True)
+    return records
 
 
 if __name__ == "__main__":

@@ -17,6 +17,7 @@ from pathlib import Path
 import pytest
 
 from lib import grade
+from lib.grading import report
 
 from conftest import ROOT
 
@@ -161,18 +162,125 @@ def test_usage_errors_name_the_argument(tmp_path, arguments, says):
     assert says in run.stderr
 
 
-def test_student_ids_come_from_file_names():
-    paths = [Path("a/jdoe.ipynb"), Path("b/jdoe.ipynb"), Path("b/ann.ipynb")]
-    assert grade.student_ids(paths) == ["a/jdoe", "b/jdoe", "ann"]
-
-
 def test_the_review_column_lists_undecided_parts(tmp_path):
     parts = {k: grade._zero(k, "wrong", "") for k in grade.PART_KEYS}
     parts["1d"] = {**grade._zero("1d", "undecided", "time limit"), "points": 0.0}
     record = grade._record("ann", "ann.ipynb", parts, ["cell 3: NameError: x"], 1.0)
-    grade.write_csv(tmp_path / "g.csv", [record])
+    report.write_csv(tmp_path / "g.csv", [record])
     row = next(csv.DictReader(open(tmp_path / "g.csv")))
     assert row["review"] == "1d" and row["errors"] == "cell 3: NameError: x"
+
+
+def _notebook_folder(tmp_path) -> Path:
+    folder = tmp_path / "hand-in"
+    folder.mkdir()
+    (folder / "ann.ipynb").write_text("{}")
+    return folder
+
+
+def test_without_the_sandbox_it_refuses_to_grade(tmp_path, monkeypatch, capsys):
+    """Exit status 3 and what to do, before any notebook runs."""
+    from lib.grading import isolation
+
+    monkeypatch.setattr(isolation, "unavailable", lambda: "bubblewrap is not installed "
+                                                          "(apt-get install bubblewrap)")
+    monkeypatch.setattr(grade, "grade_all", lambda *a, **k: pytest.fail("graded anyway"))
+    out = tmp_path / "g.csv"
+    assert grade.main([str(_notebook_folder(tmp_path)), "--out", str(out)]) == 3
+    assert capsys.readouterr().err.strip() == (
+        "cannot grade: bubblewrap is not installed (apt-get install bubblewrap). Fix that, or "
+        "pass --unsafe-no-isolation to grade without isolation (unsafe with students' code).")
+    assert not out.exists()
+
+
+def test_unsafe_no_isolation_grades_and_says_so_everywhere(tmp_path, monkeypatch, capsys):
+    from lib.grading import isolation
+
+    monkeypatch.setattr(isolation, "unavailable", lambda: "no cgroups here")
+    calls = []
+
+    def fake_grade_all(paths, ids, **options):
+        calls.append(options)
+        return [grade.failed_record(i, p, "cell 1: NameError")
+                for p, i in zip(paths, ids, strict=True)]
+
+    monkeypatch.setattr(grade, "grade_all", fake_grade_all)
+    out = tmp_path / "g.csv"
+    folder = _notebook_folder(tmp_path)
+    assert grade.main([str(folder), "--out", str(out), "--unsafe-no-isolation"]) == 0
+    assert "WARNING" in capsys.readouterr().err
+    assert calls[0]["unsafe"] is True
+    row = next(csv.DictReader(open(out)))
+    assert row["errors"].split("; ")[0] == "WARNING: graded without isolation " \
+                                           "(--unsafe-no-isolation)"
+    document = json.loads(out.with_suffix(".json").read_text())
+    assert document["settings"]["isolation"] is False
+    assert document["students"]["ann"]["file"] == str(folder / "ann.ipynb")
+    assert "--unsafe-no-isolation" in grade.worker_command(1, 1, 100, True)
+    assert "--unsafe-no-isolation" not in grade.worker_command(1, 1, 100)
+    assert "--unsafe-no-isolation" in grade._parser().format_help()
+
+
+def test_grade_notebook_judges_each_text_and_passes_isolation_down(monkeypatch):
+    from lib.grading import runner
+
+    seen = {}
+
+    def fake_run(path, **options):
+        seen.update(options)
+        return runner.Submission("ann", texts={"answer_1a": "TEXT-1a", "answer_2b": "TEXT-2b"},
+                                 reasons={n: "not defined" for n in runner.ANSWER_NAMES
+                                          if n not in ("answer_1a", "answer_2b")})
+
+    class FakeJudge:
+        def grade(self, key, text):
+            return {"verdict": "correct", "points": float(grade.MAX_POINTS[key]),
+                    "max_points": grade.MAX_POINTS[key], "feedback": text, "mistakes": []}
+
+    monkeypatch.setattr(runner, "run_submission", fake_run)
+    record = grade.grade_notebook("ann.ipynb", timeout=1, cell_timeout=1, memory_mb=100,
+                                  judge=FakeJudge(), isolate=False)
+    assert seen["isolate"] is False
+    assert record["parts"]["1a"]["feedback"] == "TEXT-1a" and record["total"] == 30
+    assert record["parts"]["1b"] == grade._zero("1b", "missing", "not defined")
+
+
+def test_odd_names_links_and_text_still_give_whole_files(tmp_path):
+    """The folder as a hostile class hands it in, through the real command: a link to a
+    classmate's notebook and to /etc/shadow, a FIFO, a .IPYNB, a name that is not UTF-8, a
+    name that is a formula, and an answer whose feedback holds a lone surrogate. Every entry
+    has its row; the CSV and the JSON are whole, UTF-8 and parseable; nothing was followed."""
+    folder = tmp_path / "hand-in"
+    folder.mkdir()
+    outside = tmp_path / "classmate.ipynb"
+    submissions.write(submissions.Notebook("classmate", (submissions.CORRECT["1a"],)),
+                      tmp_path, ROOT, tmp_path / "never")
+    surrogate = submissions.Notebook("=HYPERLINK(1)", (
+        "import sympy as sp\nfrom lib.symbols import ex1, t\n"
+        "answer_1a = [sp.Symbol('\\ud800') * ex1.x1.diff(t, 2), ex1.y1.diff(t, 2), "
+        "ex1.theta.diff(t, 2)]\n",))
+    submissions.write(surrogate, folder, ROOT, tmp_path / "never")
+    (folder / "LOUD.IPYNB").write_bytes(outside.read_bytes())
+    (folder / os.fsdecode(b"caf\xe9.ipynb")).write_bytes(outside.read_bytes())
+    os.symlink(outside, folder / "copycat.ipynb")
+    os.symlink("/etc/shadow", folder / "shadow.ipynb")
+    os.mkfifo(folder / "pipe.ipynb")
+    out = tmp_path / "grades.csv"
+    run = subprocess.run([sys.executable, "-m", "lib.grade", str(folder), "--out", str(out),
+                          "--jobs", "2", "--timeout", "60"],
+                         cwd=ROOT, capture_output=True, timeout=600)
+    assert run.returncode == 0, run.stderr[-3000:]
+    with open(out, newline="", encoding="utf-8", errors="strict") as table:
+        rows = {row["student"]: row for row in csv.DictReader(table)}
+    assert set(rows) == {"'=HYPERLINK(1)", "LOUD", "caf\\udce9", "copycat", "shadow", "pipe"}
+    assert float(rows["LOUD"]["1a"]) == 10  # graded like .ipynb
+    assert float(rows["copycat"]["total"]) == 0 and "symbolic link" in rows["copycat"]["errors"]
+    assert "FIFO" in rows["pipe"]["errors"]
+    document = json.loads(out.with_suffix(".json").read_bytes().decode("utf-8"))
+    assert len(document["students"]) == 6
+    assert "root:" not in out.with_suffix(".json").read_text()
+    feedback = document["students"]["=HYPERLINK(1)"]["parts"]["1a"]["feedback"]
+    assert "the symbol \\ud800." in feedback  # escaped visibly: the file is UTF-8
 
 
 # ----------------------------------------------------------------------------- the pool
@@ -180,7 +288,7 @@ def test_a_hung_or_crashed_worker_costs_one_notebook_not_the_run(tmp_path, monke
     notebooks = [tmp_path / f"s{i}.ipynb" for i in range(3)]
     for path in notebooks:
         path.write_text("{}")
-    ids = grade.student_ids(notebooks)
+    ids = [p.stem for p in notebooks]
     monkeypatch.setattr(grade, "WORKER_START_SECONDS", 0.0)
     monkeypatch.setattr(grade, "hard_limit", lambda timeout: 1.0)
     monkeypatch.setattr(grade, "worker_command", lambda *a: [

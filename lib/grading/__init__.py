@@ -14,6 +14,12 @@ Modules:
   and ``loads`` (in the grader), which parses with a whitelist and never evaluates text.
 - :mod:`lib.grading.runner`       runs one submitted notebook in a fresh, sandboxed kernel with
   time, memory and output limits and takes its answer variables out as text.
+- :mod:`lib.grading.judge`        parses and grades each answer's text in a forked child of a
+  judge server, with memory and time limits: a blow-up is *undecided*, never a crash.
+- :mod:`lib.grading.roster`       the submissions folder: what is graded, under which student
+  id, and why the rest is not (links never followed; private copies of the notebooks).
+- :mod:`lib.grading.report`       the CSV and the JSON, always whole and valid (odd text escaped,
+  spreadsheet formulas neutralised, written atomically).
 - :mod:`lib.grade`                the instructor's grader: ``python -m lib.grade SUBMISSIONS...
   --out grades.csv`` (and a JSON of every part's feedback next to it).
 - :mod:`lib.grading.edition`      the student edition (assignment notebook, checker,
