@@ -80,7 +80,7 @@ def test_the_cache_gives_the_same_text():
     (lambda q: q, "lambda"),
     (sp, "module (sympy)"),
     (print, "callable"),
-    ({1: x1}, "keys are not all strings"),
+    ({(lambda: 1): x1}, "lambda"),  # a key that cannot travel
     (object(), "builtins.object"),
 ])
 def test_what_cannot_travel_is_refused_by_name(value, says):
@@ -174,15 +174,7 @@ def _corpus():
     return [case for case in CORPUS if case.verdict == "correct"]
 
 
-def _travels(case):
-    # a dict keyed by sympy Symbols has never travelled (the wire's dicts have string keys):
-    # the checker credits it in the notebook, the grader calls it missing — reported, not yet
-    # decided
-    mark = pytest.mark.xfail(strict=True, reason="dict keys that are not strings do not travel")
-    return pytest.param(case, marks=mark) if "Symbol F_C" in case.name else case
-
-
-@pytest.mark.parametrize("case", [_travels(c) for c in _corpus()],
+@pytest.mark.parametrize("case", _corpus(),
                          ids=lambda c: f"{c.part}-{c.name}")
 def test_every_correct_answer_of_the_corpus_travels(case):
     """The size accounting refuses no real answer: every correct one of the checks' corpus comes
@@ -306,3 +298,17 @@ def test_the_size_bound_holds_for_what_sympy_makes():
         assert _largest_number(value) <= size.most, text
         checked += 1
     assert checked > 300
+
+
+def test_a_dict_keyed_by_symbols_travels_as_pairs():
+    """{fourbar.tau: ..., fourbar.F_C: ...} is graded as the notebook's check grades it."""
+    import sympy as sp
+
+    from lib.symbols import fourbar
+
+    answer = {fourbar.tau: fourbar.m1, "F_O": (0, 1), sp.Integer(3): [1]}
+    assert loads(dumps(answer)) == answer
+    with pytest.raises(WireError, match="cannot be a key"):
+        loads('{"pairs": [[[1, 2], 3]]}')
+    with pytest.raises(WireError, match="pairs must be"):
+        loads('{"pairs": [[1, 2, 3]]}')

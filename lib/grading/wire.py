@@ -3,7 +3,8 @@ grader, which parses the text against a whitelist and never evaluates it.
 
 The text is JSON. ``None``, booleans, numbers, strings and lists are themselves; every JSON
 object is a one-key tag: ``{"sympy": srepr}`` for a sympy object (an expression, an equation,
-a matrix), ``{"tuple": [...]}``, ``{"dict": {...}}`` (string keys) and ``{"unsupported": what}``
+a matrix), ``{"tuple": [...]}``, ``{"dict": {...}}`` (string keys), ``{"pairs": [[key, value],
+...]}`` (a dict with other keys, such as sympy symbols) and ``{"unsupported": what}``
 for a value that cannot travel (a function, a module...), which :func:`loads` refuses with a
 reason. So an answer comes back as what it was:
 
@@ -144,9 +145,11 @@ def _encode(value, depth: int, cache: dict | None):
     if isinstance(value, tuple):
         return {"tuple": [_encode(v, depth + 1, cache) for v in value]}
     if isinstance(value, dict):
-        if not all(isinstance(k, str) for k in value):
-            return {"unsupported": "a dict whose keys are not all strings"}
-        return {"dict": {k: _encode(v, depth + 1, cache) for k, v in value.items()}}
+        if all(isinstance(k, str) for k in value):
+            return {"dict": {k: _encode(v, depth + 1, cache) for k, v in value.items()}}
+        # keys that are sympy symbols ({fourbar.tau: ...}) or numbers: as pairs
+        return {"pairs": [[_encode(k, depth + 1, cache), _encode(v, depth + 1, cache)]
+                          for k, v in value.items()]}
     if type(value).__module__ == "numpy" and hasattr(value, "tolist"):
         # numpy arrays and scalars travel as lists and Python numbers
         return _encode(value.tolist(), depth + 1, cache)
@@ -228,6 +231,18 @@ def _decode(data, depth: int, budget: _Budget):
         return tuple(_decode(v, depth + 1, budget) for v in inner)
     if tag == "dict" and isinstance(inner, dict):
         return {k: _decode(v, depth + 1, budget) for k, v in inner.items()}
+    if tag == "pairs" and isinstance(inner, list):
+        found = {}
+        for pair in inner:
+            if not (isinstance(pair, list) and len(pair) == 2):
+                _refuse("a dict's pairs must be [key, value] lists")
+            key = _decode(pair[0], depth + 1, budget)
+            try:
+                hash(key)
+            except TypeError:
+                _refuse(f"a dict key that cannot be a key (a {type(key).__name__})")
+            found[key] = _decode(pair[1], depth + 1, budget)
+        return found
     if tag == "unsupported" and isinstance(inner, str):
         raise WireError(f"the answer is (or contains) {inner[:120]}, which cannot be graded: "
                         "expected sympy expressions, equations, matrices, lists, tuples, dicts")
