@@ -13,7 +13,11 @@ Modules:
 - :mod:`lib.grading.wire`         answers to and from text: ``dumps`` (in the student's kernel)
   and ``loads`` (in the grader), which parses with a whitelist and never evaluates text.
 - :mod:`lib.grading.runner`       runs one submitted notebook in a fresh, sandboxed kernel with
-  time, memory and output limits and takes its answer variables out as text.
+  time, memory and output limits and takes its answer variables out as text, out of band.
+- :mod:`lib.grading.isolation`    the operating-system sandbox of one kernel: bubblewrap's
+  namespaces and mounts, a cgroup, a seccomp filter; ``unavailable()`` says how to get them.
+- :mod:`lib.grading.zygote`       imports what kernels need once and forks each kernel into its
+  sandbox (joins it, drops every right, installs the filter).
 - :mod:`lib.grading.judge`        parses and grades each answer's text in a forked child of a
   judge server, with memory and time limits: a blow-up is *undecided*, never a crash.
 - :mod:`lib.grading.roster`       the submissions folder: what is graded, under which student
