@@ -345,11 +345,7 @@ class Cgroup:
             pids = self.pids()
             if not pids or time.monotonic() > deadline:
                 return pids
-            for pid in pids:
-                try:
-                    os.kill(pid, signal.SIGKILL)
-                except OSError:
-                    pass
+            _kill(pids)
             time.sleep(0.01)
 
     def remove(self) -> None:
@@ -359,6 +355,14 @@ class Cgroup:
             except OSError:
                 pass
         self.folders = {k: f for k, f in self.folders.items() if f.exists()}
+
+
+def _kill(pids) -> None:
+    for pid in pids:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except OSError:
+            pass  # gone already
 
 
 #: Set by the grader for its workers: the cgroups of one grading run share a prefix, so that
@@ -395,11 +399,7 @@ def sweep(prefix: str) -> list[str]:
                 break
             if not pids:
                 break
-            for pid in pids:
-                try:
-                    os.kill(pid, signal.SIGKILL)
-                except OSError:
-                    pass
+            _kill(pids)
             time.sleep(0.01)
         try:
             folder.rmdir()
