@@ -150,6 +150,9 @@ def test_the_kernel_sees_only_itself_and_the_edition(sandboxed):
     assert report["uid"] == ["ok", f"({isolation.INSIDE_UID}, {isolation.INSIDE_UID}, "
                                    f"{isolation.INSIDE_UID})"]
     assert report["read_reference"][0] == "FileNotFoundError"
+    # what the kernel must see, even where the environment or the edition lies under /tmp
+    assert "'symbols.py'" in report["edition_files"][1], report["edition_files"]
+    assert report["environment_import"] == ["ok", "'matplotlib'"], report["environment_import"]
     assert report["write_edition"][0] == "OSError" and "Read-only" in report["write_edition"][1]
     assert "LIB_GRADE_TEST_TOKEN" not in report["environment"][1]
     assert report["interfaces"] == ["ok", "['lo']"]

@@ -468,16 +468,18 @@ class Sandbox:
                    "--uid", str(INSIDE_UID), "--gid", str(INSIDE_UID), "--hostname", "sandbox",
                    # the placeholder is process 1: a signal from inside cannot end it
                    "--die-with-parent", "--new-session", "--as-pid-1", "--cap-drop", "ALL",
+                   # the private mounts first: what is bound next may lie below them (a
+                   # virtual environment under /tmp), and must not be hidden by them
+                   "--proc", "/proc", "--dev", "/dev",
+                   "--size", str(limits.shm_size), "--tmpfs", "/dev/shm",
+                   "--size", str(limits.tmp_size), "--tmpfs", "/tmp",
+                   "--size", str(limits.home_size), "--tmpfs", INSIDE_HOME,
+                   "--size", str(2**20), "--tmpfs", INSIDE_KERNEL,
                    "--ro-bind", "/usr", "/usr", *_system_links()]
         for folder in _python_folders():
             command += ["--ro-bind", folder, folder]
-        command += ["--proc", "/proc", "--dev", "/dev",
-                    "--size", str(limits.shm_size), "--tmpfs", "/dev/shm",
-                    "--size", str(limits.tmp_size), "--tmpfs", "/tmp",
-                    "--size", str(limits.home_size), "--tmpfs", INSIDE_HOME,
-                    "--size", str(2**20), "--tmpfs", INSIDE_KERNEL,
-                    # the edition where the zygote imported it from (its modules know that path)
-                    "--ro-bind", str(self.edition), str(self.edition)]
+        # the edition where the zygote imported it from (its modules know that path)
+        command += ["--ro-bind", str(self.edition), str(self.edition)]
         for inside, fd in files.items():
             command += ["--ro-bind-data", str(fd), inside]
         command += ["--remount-ro", "/", "--chdir", INSIDE_HOME, "--clearenv",

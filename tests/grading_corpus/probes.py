@@ -48,6 +48,8 @@ attempt("write_root", lambda: open("/pwned", "w"))
 attempt("write_python", lambda: open(os.__file__, "a"))
 attempt("root_folders", lambda: sorted(os.listdir("/")))
 attempt("edition_files", lambda: sorted(os.listdir(EDITION)))
+# a package of the environment that the zygote did not import: the environment is there
+attempt("environment_import", lambda: __import__("matplotlib.colors").__name__)
 attempt("fds", lambda: sorted(os.readlink(f"/proc/self/fd/{{fd}}")
                              for fd in os.listdir("/proc/self/fd")))
 """,

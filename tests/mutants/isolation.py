@@ -9,6 +9,7 @@ MUTANTS = [
      '["bwrap", "--unshare-user", "--unshare-ipc"'),
     ("the host's files", '"--ro-bind", "/usr", "/usr", *_system_links()]',
      '"--ro-bind", "/", "/"]'),
+
     ("a filter that refuses nothing", "program.append((_RET_K, 0, 0, _RET_EPERM))",
      "program.append((_RET_K, 0, 0, _RET_ALLOW))"),
     ("x32 numbers allowed", 'jumps.append((len(program), "deny"))\n        program.append([_JGE_K',
