@@ -145,7 +145,7 @@ def test_a_killed_server_is_started_again(judge):
     first = judge.server.pid
     os.killpg(first, signal.SIGKILL)
     judge.server.wait()
-    record = judge.grade("1a", _text("1a"))
+    record = judge.grade("1c", _text("1c"))  # not judged before: the server must answer
     assert record["verdict"] == "correct"
     assert judge.server.pid != first
 
@@ -163,3 +163,19 @@ def test_a_server_that_cannot_start_gives_undecided_not_an_exception(tmp_path):
 def test_limits_are_checked(argument, says):
     with pytest.raises(ValueError, match=says):
         Judge(**argument)
+
+
+def test_the_same_text_is_judged_once_and_undecided_ones_again(checkers):
+    """A verdict is a function of part and text: a repeat is answered from memory (a killed
+    server shows it), a copy that cannot change the remembered record; an undecided answer
+    (a limit hit, perhaps only on a loaded machine) is judged again."""
+    with Judge() as judge:
+        first = judge.grade("1a", _text("1a"))
+        judge._stop()  # no server: only the memory can answer
+        again = judge.grade("1a", _text("1a"))
+        assert again == first and judge.server is None
+        again["points"] = -1
+        assert judge.grade("1a", _text("1a"))["points"] == 10
+    with Judge(seconds=2, checker="hanging", path=[checkers]) as judge:
+        assert judge.grade("2a", _text("2a"))["verdict"] == "undecided"
+        assert not judge.seen

@@ -29,7 +29,9 @@ itself never forks.
 
 from __future__ import annotations
 
+import copy
 import functools
+import hashlib
 import json
 import math
 import os
@@ -58,6 +60,7 @@ START_SECONDS = 120.0  # importing sympy and the checker in a fresh server, on a
 _REPLY_MARGIN = 15.0  # seconds the worker waits for the server beyond the child's limit
 _MEMORY_EXIT = 86  # a child's exit status: MemoryError, at the address-space limit
 _READY = "READY"
+_SEEN_ENTRIES = 5000  # records remembered per worker (a few kB each)
 # numerical libraries must not start threads in the server: it forks
 _THREADS = {name: "1" for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS",
                                    "MKL_NUM_THREADS", "NUMEXPR_NUM_THREADS")}
@@ -94,6 +97,7 @@ class Judge:
         self.log = log if log is not None else subprocess.DEVNULL
         self.server: subprocess.Popen | None = None
         self.buffer = b""
+        self.seen: dict = {}  # (part, digest of the text) -> its record
 
     def __enter__(self) -> Judge:
         return self
@@ -112,6 +116,11 @@ class Judge:
         if len(text) > wire.LIMITS["text_chars"]:  # refused before it travels anywhere
             return unjudged(key, "missing", f"answer_{key}: answer text refused: {len(text)} "
                                             f"characters (at most {wire.LIMITS['text_chars']})")
+        # a verdict is a function of the part and the text alone: the same text (students who
+        # derive the same expression the same way) is judged once per worker
+        seen = (key, hashlib.sha256(text.encode("utf-8", "surrogatepass")).hexdigest())
+        if seen in self.seen:
+            return copy.deepcopy(self.seen[seen])
         request = (json.dumps({"key": key, "text": text}) + "\n").encode()
         problem = ""
         for _attempt in range(2):  # a server found dead, or dying now, is started again once
@@ -119,10 +128,18 @@ class Judge:
                 self._start()
                 self.server.stdin.write(request)
                 self.server.stdin.flush()
-                return json.loads(self._reply(self.seconds + _REPLY_MARGIN))
+                record = json.loads(self._reply(self.seconds + _REPLY_MARGIN))
             except (OSError, ValueError, JudgeUnavailable) as error:
                 problem = str(error)
                 self._stop()
+                continue
+            # not an undecided one: a limit hit on a loaded machine may not be hit again
+            if isinstance(record, dict) and record.get("verdict") in ("correct", "wrong",
+                                                                       "missing"):
+                if len(self.seen) >= _SEEN_ENTRIES:
+                    self.seen.pop(next(iter(self.seen)))
+                self.seen[seen] = copy.deepcopy(record)
+            return record
         return unjudged(key, "undecided", f"the grader's judge failed on this answer "
                                           f"({problem[:200]}); a person should look")
 
