@@ -204,8 +204,10 @@ def _context():
         # a few messages buffered, not thousands: a kernel flooding its output channel must
         # not fill the grader's memory (what is dropped is output, which only counts)
         context.setsockopt(zmq.RCVHWM, 16)
-        # the client connects before the kernel has made its sockets: retry often
-        context.setsockopt(zmq.RECONNECT_IVL, 10)
+        # never reconnect: the kernel's socket folder is the student's, and through
+        # /proc/PID/root a symbolic link put there would lead a reconnection to a socket of
+        # the host's. The client connects once, after the kernel has made its sockets.
+        context.setsockopt(zmq.RECONNECT_IVL, -1)
         _CONTEXT.append(context)
     return _CONTEXT[0]
 
@@ -317,6 +319,9 @@ class _Kernel:
                 limits.file_size, self.output + 1)))  # one past ours: the runner names it
         except (RuntimeError, OSError, ValueError, isolation.CgroupError) as error:
             return f"the sandbox could not be started: {error}"
+        if not self._sockets_made(ports, timeout):
+            return f"the kernel did not make its sockets within {timeout:g} s: " \
+                   f"{self.sandbox.messages()}"
         self.client = BlockingKernelClient(context=_context())
         self.client.load_connection_info(
             {**info, "ip": self.sandbox.host_path(f"{isolation.INSIDE_KERNEL}/k")})
@@ -333,6 +338,19 @@ class _Kernel:
             except queue.Empty:
                 continue
         return f"the kernel did not start within {timeout:g} s: {self.sandbox.messages()}"
+
+    def _sockets_made(self, ports: dict, timeout: float) -> bool:
+        """Wait until the kernel has bound every socket (before any student code runs)."""
+        paths = [self.sandbox.host_path(f"{isolation.INSIDE_KERNEL}/k-{port}")
+                 for port in ports.values()]
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if all(os.path.exists(path) for path in paths):
+                return True
+            if not self.alive():
+                return False
+            time.sleep(0.002)
+        return False
 
     def alive(self) -> bool:
         return self.sandbox.alive()
