@@ -59,9 +59,9 @@ launch_buttons:
   thebe: false
 
 sphinx:
-  # lib/book_html.py: fixes so that every page loads without a browser console error
+  # lib/book/sphinx_extension.py: fixes so that every page loads without a browser console error
   extra_extensions:
-    - lib.book_html
+    - lib.book.sphinx_extension
   config:
     # pydata-sphinx-theme reads the initial light/dark mode from the page context; unset, the
     # browser console reports "Got invalid theme mode"
@@ -69,7 +69,7 @@ sphinx:
       default_mode: light
     # JavaScript served by the book itself (no CDN): `python3 -m lib.tasks book` fetches the
     # pinned packages into _build/vendor/ with npm, and Sphinx copies them into _static/.
-    # book/_static/ holds the book's own small scripts (widgets-offline.js, see lib/book_html.py).
+    # book/_static/ holds the book's own small scripts (widgets-offline.js, see lib/book/sphinx_extension.py).
     html_static_path: ["_build/vendor", "book/_static"]
     mathjax_path: mathjax/es5/tex-mml-chtml.js
     nb_ipywidgets_js:

@@ -15,7 +15,7 @@ from run import Row, fresh_process_seconds, timed
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
-from lib import exercise1_simulation as sim  # noqa: E402
+from lib.exercise1 import simulation as sim  # noqa: E402
 from lib.simulate import rk4  # noqa: E402
 
 CHAPTERS = {

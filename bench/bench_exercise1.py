@@ -16,8 +16,7 @@ from run import Row, fresh_process_seconds, timed
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tests"))
-from exercise1_reference import random_inputs  # noqa: E402
+from tests.exercise1.reference import random_inputs  # noqa: E402
 
 FORMULATIONS = ("approach1", "approach2", "newton_euler")
 N = 100_000
@@ -35,8 +34,8 @@ def measure(repeat: int) -> list[Row]:
     for name in FORMULATIONS:
         cold = fresh_process_seconds(
             "import time; s = time.perf_counter(); "
-            f"from lib import {name}; import sys; sys.path.insert(0, 'tests'); "
-            "from exercise1_reference import random_inputs; import numpy as np; "
+            f"from lib.exercise1 import {name}; "
+            "from tests.exercise1.reference import random_inputs; import numpy as np; "
             f"{name}.accelerations(*random_inputs(np.random.default_rng(1), 1)); "
             "print(time.perf_counter() - s)", repeat)
         rows.append(Row(f"{name}: cold derivation + first call", cold, repeat,

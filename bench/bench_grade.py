@@ -27,9 +27,8 @@ from run import Row, timed
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "tests" / "grading_corpus"))
-import submissions  # noqa: E402
-from answers import CORPUS  # noqa: E402
+from tests.grading.corpus import submissions  # noqa: E402
+from tests.grading.corpus.answers import CORPUS  # noqa: E402
 
 COUNT, JOBS, TIMEOUT = 50, 2, 20  # seconds per notebook: the endless loop costs this
 #: ``BENCH_GRADE_CLASS=500 python3 -m lib.tasks bench grade`` grades a class of 500 instead

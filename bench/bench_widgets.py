@@ -11,7 +11,7 @@ import time
 import numpy as np
 from run import Row, timed
 
-from lib.widgets import Exercise1Explorer, FourbarExplorer
+from lib.book.widgets import Exercise1Explorer, FourbarExplorer
 
 
 def _median_change(control, values) -> float:

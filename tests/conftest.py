@@ -6,6 +6,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 ARTIFACTS = ROOT / "tests" / "artifacts"  # screenshots and build logs, kept for inspection
+MUTANTS = ROOT / "tests" / "mutants"
 
 
 @pytest.fixture(scope="session")
@@ -20,10 +21,11 @@ def artifacts() -> Path:
 
 
 def pytest_collect_file(file_path, parent):
-    """Each file of planted mistakes, tests/mutants/<name>.py, is a test of its own: it passes
-    when the tests guarding its module catch every mistake (tests/mutation_check.py). One file
-    per module lets pytest-xdist (--dist loadfile) spread these slow checks over the workers."""
-    if file_path.parent == ROOT / "tests" / "mutants" and file_path.suffix == ".py":
+    """Each file of planted mistakes, tests/mutants/<package>/<module>.py (the path of the module
+    it mutates under lib/), is a test of its own: it passes when the tests guarding its module
+    catch every mistake (tests/mutation_check.py). One file per module lets pytest-xdist
+    (--dist loadfile) spread these slow checks over the workers."""
+    if MUTANTS in file_path.parents and file_path.suffix == ".py":
         return MutantsFile.from_parent(parent, path=file_path)
     return None
 
@@ -38,7 +40,7 @@ class MutantsItem(pytest.Item):
         import contextlib
         import io
 
-        import mutation_check
+        from tests import mutation_check
 
         report = io.StringIO()
         with contextlib.redirect_stdout(report):
@@ -52,7 +54,7 @@ class MutantsItem(pytest.Item):
         return super().repr_failure(excinfo)
 
     def reportinfo(self):
-        return self.path, 0, f"planted mistakes in {self.path.stem}"
+        return self.path, 0, f"planted mistakes in {self.path.relative_to(MUTANTS)}"
 
 
 class MutantsSurvived(Exception):

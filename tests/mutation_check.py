@@ -8,7 +8,9 @@ whether they failed as they should. The working tree is never modified.
     .venv/bin/python tests/mutation_check.py            # all mutants
     .venv/bin/python tests/mutation_check.py planar     # only those of lib/planar.py
 
-Exit status 1 when any mutant survives. Each chapter adds its own file under tests/mutants/.
+Exit status 1 when any mutant survives. tests/mutants/ mirrors lib/: the mistakes planted in
+lib/fourbar/kinematics.py are in tests/mutants/fourbar/kinematics.py (tests/test_layout.py
+checks that every file names its own module).
 """
 
 from __future__ import annotations
@@ -31,7 +33,8 @@ def load_mutants_file(path: Path):
     MODULE is the path of the module it mutates, TESTS the test files that guard it, MUTANTS a
     list of (description, old text, new text); the old text must occur exactly once.
     """
-    spec = importlib.util.spec_from_file_location(f"mutants_{path.stem}", path)
+    name = "mutants_" + "_".join(path.relative_to(MUTANTS_DIR).with_suffix("").parts)
+    spec = importlib.util.spec_from_file_location(name, path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -40,11 +43,12 @@ def load_mutants_file(path: Path):
 def mutant_files(selected=()) -> list[Path]:
     """The files of planted mistakes, all or those whose name or module contains a selected
     word."""
-    paths = sorted(MUTANTS_DIR.glob("*.py"))
+    paths = sorted(p for p in MUTANTS_DIR.rglob("*.py") if p.name != "__init__.py")
     if not selected:
         return paths
     return [p for p in paths
-            if any(word in p.stem or word in load_mutants_file(p).MODULE for word in selected)]
+            if any(word in str(p.relative_to(MUTANTS_DIR)) or word in load_mutants_file(p).MODULE
+                   for word in selected)]
 
 
 def run(paths: list[Path]) -> int:
@@ -57,6 +61,11 @@ def run(paths: list[Path]) -> int:
         for mutants_file in paths:
             spec = load_mutants_file(mutants_file)
             module, tests = spec.MODULE, spec.TESTS
+            missing = [name for name in [module, *tests] if not (copy / name).is_file()]
+            if missing:  # a mutant that cannot be planted or tested is not "caught"
+                print(f"?? {mutants_file.name}: no such file: {', '.join(missing)}")
+                survivors += len(spec.MUTANTS)
+                continue
             path = copy / module
             original = path.read_text()
             for description, old, new in spec.MUTANTS:
@@ -70,7 +79,11 @@ def run(paths: list[Path]) -> int:
                      "-o", "addopts=", *tests],
                     cwd=copy, capture_output=True, text=True, env=_env(copy),
                 )
-                caught = result.returncode != 0
+                # 1: a test failed. 2-5 (interrupted, internal error, usage, no tests) mean the
+                # tests did not run as they should, which is not a catch — unless collection
+                # failed because the planted text broke the module's import, also a catch.
+                caught = result.returncode == 1 or (
+                    result.returncode == 2 and "error" in result.stdout.lower())
                 survivors += not caught
                 print(f"{'caught  ' if caught else 'SURVIVED'} {module}: {description}")
             path.write_text(original)

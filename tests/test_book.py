@@ -18,8 +18,7 @@ import pytest
 import yaml
 
 from lib.tasks import BUILD_COMMAND, vendor
-
-from conftest import ROOT
+from tests.conftest import ROOT
 
 pytestmark = pytest.mark.book
 

@@ -12,9 +12,10 @@ import lib
 
 MODULES = sorted(m.name for m in pkgutil.walk_packages(lib.__path__, "lib."))
 # modules whose behaviour is all in figures, commands or tables, without docstring examples
-WITHOUT_EXAMPLES = {"lib.figures", "lib.tasks", "lib.exercise1", "lib.exercise1_mistakes",
-                    "lib.animation", "lib.grade", "lib.grading", "lib.grading.runner",
-                    "lib.grading.zygote", "lib.grading.fingerprints"}
+WITHOUT_EXAMPLES = {"lib", "lib.exercise1", "lib.book", "lib.book.figures", "lib.tasks",
+                    "lib.exercise1.system", "lib.exercise1.mistakes", "lib.book.animation",
+                    "lib.grade", "lib.grading", "lib.grading.runner", "lib.grading.zygote",
+                    "lib.grading.fingerprints"}
 
 
 @pytest.mark.parametrize("name", MODULES)

@@ -1,4 +1,4 @@
-"""The instructor's grader on a corpus of submitted notebooks (tests/grading_corpus/
+"""The instructor's grader on a corpus of submitted notebooks (tests/grading/corpus/
 submissions.py): run as an instructor runs it, ``python -m lib.grade FOLDER --out grades.csv``,
 it gives every notebook its exact score and the reasons, and neither crashes nor hangs — on
 syntax errors, endless loops, memory blow-ups, enormous output, forged answers, attempts to read
@@ -6,7 +6,6 @@ the reference solutions or start processes, dying kernels and files that are no 
 
 import csv
 import hashlib
-import importlib
 import json
 import os
 import subprocess
@@ -18,11 +17,8 @@ import pytest
 
 from lib import grade
 from lib.grading import report
-
-from conftest import ROOT
-
-sys.path.insert(0, str(ROOT / "tests" / "grading_corpus"))
-submissions = importlib.import_module("submissions")
+from tests.conftest import ROOT
+from tests.grading.corpus import submissions
 
 CELL_TIMEOUT = 4  # seconds: the endless loops cost this, and the interrupt
 WALL_LIMIT = 240  # seconds for the whole corpus (it takes about a minute on two cores)
@@ -319,7 +315,7 @@ def test_run_submission_takes_the_answers_out_as_they_were(tmp_path):
 
     code = submissions.CORRECT["1a"]
     notebook = submissions.Notebook("jdoe", (
-        code, "answer_1b = lambda q: q\n", "import lib.approach1\n",
+        code, "answer_1b = lambda q: q\n", "import lib.exercise1.approach1\n",
         f"open('{ROOT}/lib/approach1.py').read()\n",
         "import lib, sys\nassert lib.__file__.startswith(sys.path[0]), lib.__file__\n"))
     path = submissions.write(notebook, tmp_path, ROOT, tmp_path / "never")
@@ -336,7 +332,7 @@ def test_run_submission_takes_the_answers_out_as_they_were(tmp_path):
         wire.loads(submission.texts["answer_1b"])
     assert "does not define answer_2b" in submission.reasons["answer_2b"]
     errors = " | ".join(submission.errors)
-    assert "No module named 'lib.approach1'" in errors
+    assert "No module named 'lib.exercise1.approach1'" in errors
     assert f"No such file or directory: '{ROOT}/lib/approach1.py'" in errors
     assert "AssertionError" not in errors  # lib is the student edition's copy
     assert len(submission.errors) == 2 and submission.elapsed > 0

@@ -8,7 +8,7 @@ import nbformat
 import pytest
 import yaml
 
-from conftest import ROOT
+from tests.conftest import ROOT
 
 BOOK = ROOT / "book"
 PAGE_SUFFIXES = {".ipynb", ".md"}

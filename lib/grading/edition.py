@@ -3,11 +3,11 @@
 ``python -m lib.grading.edition OUT`` writes a folder (or, when ``OUT`` ends in ``.zip``, a zip
 file) with the assignment notebook, the checker, the symbols, the fingerprints, a README and the
 requirements — the files listed in :data:`STUDENT_FILES`, the same set the grader's sandbox lets
-a submission import. The reference derivations (``lib.approach1``, ``lib.fourbar``, the
+a submission import. The reference derivations (``lib.exercise1.approach1``, ``lib.fourbar``, the
 mistakes modules, the worked chapters) stay out; :func:`build` refuses to write an edition whose
 files import any module of ``lib`` outside that set.
 
->>> "lib/grading/checks.py" in STUDENT_FILES and "lib/approach1.py" not in STUDENT_FILES
+>>> "lib/grading/checks.py" in STUDENT_FILES and "lib/exercise1/approach1.py" not in STUDENT_FILES
 True
 """
 
@@ -31,7 +31,8 @@ STUDENT_FILES = (
     "lib/__init__.py",
     "lib/symbols.py",
     "lib/homework.py",
-    "lib/show.py",
+    "lib/book/__init__.py",
+    "lib/book/show.py",
     "lib/grading/__init__.py",
     "lib/grading/checks.py",
     "lib/grading/linkage.py",

@@ -1,10 +1,10 @@
 """The graded checks' fingerprints: the reference's values at seeded points, and no expressions.
 
 Instructor side (not in the student edition): this module imports the book's reference modules
-(:mod:`lib.approach1`, :mod:`lib.approach2`, :mod:`lib.newton_euler`, :mod:`lib.fourbar` and the
-worked solution's mistakes) and evaluates them at seeded random points. The checker
-(:mod:`lib.grading.checks`) compares a student's answer with these numbers only, so the file it
-reads gives nothing away: it holds inputs and outputs, never a formula.
+(:mod:`lib.exercise1.approach1`, :mod:`lib.exercise1.approach2`, :mod:`lib.exercise1.newton_euler`,
+:mod:`lib.fourbar` and the worked solution's mistakes) and evaluates them at seeded random points.
+The checker (:mod:`lib.grading.checks`) compares a student's answer with these numbers only, so the
+file it reads gives nothing away: it holds inputs and outputs, never a formula.
 
     python -m lib.grading.fingerprints            # writes book/assignments/fingerprints.json
     python -m lib.grading.fingerprints --check    # exit 1 if the file differs from a fresh build
@@ -44,9 +44,10 @@ from pathlib import Path
 import numpy as np
 import sympy as sp
 
-from lib import approach1, approach2, exercise1, fourbar, newton_euler
-from lib import exercise1_mistakes as ws1
-from lib import fourbar_mistakes as ws2
+from lib import fourbar
+from lib.exercise1 import approach1, approach2, newton_euler, system
+from lib.exercise1 import mistakes as ws1
+from lib.fourbar import mistakes as ws2
 from lib.symbols import ex1, t, to_plain
 from lib.symbols import fourbar as S
 
@@ -112,14 +113,14 @@ def exercise1_points(rng, n) -> dict:
              "x1_dot": rng.uniform(-2, 2, n), "y1_dot": rng.uniform(-2, 2, n),
              "theta_dot": _signed(rng, n, 0.5, 3.0)}
     forces = {name: _signed(rng, n, 0.3, 5.0) for name in ("f1x", "f1y", "f2x", "f2y")}
-    cartesian = exercise1.cartesian_state(params, state)
+    cartesian = system.cartesian_state(params, state)
     return params | state | {k: cartesian[k] for k in ("x2", "y2", "x2_dot", "y2_dot")} | forces
 
 
 def _interface(P, **changes):
     """(params, state, forces) of the book's numeric interface; ``changes`` override params."""
-    params = {k: P[k] for k in exercise1.PARAM_KEYS} | changes
-    state = {k: P[k] for k in exercise1.STATE_KEYS}
+    params = {k: P[k] for k in system.PARAM_KEYS} | changes
+    state = {k: P[k] for k in system.STATE_KEYS}
     forces = {"f1": (P["f1x"], P["f1y"]), "f2": (P["f2x"], P["f2y"])}
     return params, state, forces
 
@@ -145,8 +146,8 @@ def _generalized_solution(residuals, P) -> dict:
     every point."""
     q_ddot = [q.diff(t, 2) for q in approach1.COORDINATES]
     A, b = sp.linear_eq_to_matrix([sp.expand(r) for r in residuals], q_ddot)
-    f = exercise1.lambdify_plain(list(to_plain(sp.Matrix([*A, *b]), approach1.COORDINATES)))
-    arguments = exercise1.numeric_inputs(*_interface(P))
+    f = system.lambdify_plain(list(to_plain(sp.Matrix([*A, *b]), approach1.COORDINATES)))
+    arguments = system.numeric_inputs(*_interface(P))
     n = len(P["m1"])
     values = np.array([np.broadcast_to(np.asarray(v, float), (n,)) for v in f(*arguments)])
     matrix = np.moveaxis(values[:9].reshape(3, 3, n), -1, 0)
@@ -161,7 +162,7 @@ def _cartesian_solution(residuals, P) -> dict:
     A, b = sp.linear_eq_to_matrix([sp.expand(r) for r in residuals], unknowns)
     coordinates = (*ex1.cartesian, ex1.theta)
     plain = to_plain(sp.Matrix([*A, *b]), coordinates)
-    names = [*exercise1.PARAM_KEYS, "f1x", "f1y", "f2x", "f2y",
+    names = [*system.PARAM_KEYS, "f1x", "f1y", "f2x", "f2y",
              *(k for q in coordinates for k in (q.func.__name__, q.func.__name__ + "_dot"))]
     symbols = [sp.Symbol(n, real=True) for n in names]
     renames = {ex1.m1: symbols[0], ex1.m2: symbols[1], ex1.h: symbols[2], ex1.g: symbols[3],

@@ -56,7 +56,8 @@ PRELOAD = (
     "tornado.platform.asyncio", "tornado.queues", "tornado.locks", "tornado.gen",
     # what the assignment's cells import
     "IPython.display", "sympy", "numpy", "sympy.physics.mechanics", "lib", "lib.symbols",
-    "lib.homework", "lib.show", "lib.grading", "lib.grading.wire", "lib.grading.checks",
+    "lib.homework", "lib.book", "lib.book.show", "lib.grading", "lib.grading.wire",
+    "lib.grading.checks",
 )
 
 

@@ -1,0 +1,14 @@
+"""What draws and shows the book's results (no physics is derived here; it comes from
+:mod:`lib.exercise1` and :mod:`lib.fourbar`). Import the modules directly:
+
+- :mod:`lib.book.drawing`           the drawing primitives every figure shares: ink, pins,
+  ground hatching, links, centres of mass
+- :mod:`lib.book.figures`           the homework's two figures (the two-mass system, the
+  four-bar)
+- :mod:`lib.book.fourbar_plots`     the four-bar's drawings and curves over a revolution
+- :mod:`lib.book.animation`         the four-bar in motion, as a self-contained JavaScript
+  animation (``FuncAnimation`` → ``to_jshtml``)
+- :mod:`lib.book.widgets`           the live explorers of both exercises (ipywidgets)
+- :mod:`lib.book.show`              typeset sympy output and ✓ checks in a notebook
+- :mod:`lib.book.sphinx_extension`  the HTML book's Sphinx extension (``_config.yml``)
+"""

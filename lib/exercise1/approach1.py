@@ -1,0 +1,172 @@
+"""Exercise 1, part (a): Euler–Lagrange in the generalized coordinates q = (x1, y1, θ).
+
+The rod fixes particle 2 once particle 1 and the rod angle are known,
+
+    q2 = q1 + h (cos θ, sin θ),
+
+so three independent coordinates describe the system and no constraint force appears. Each
+function below is one step of the derivation, as the chapter shows it; all return sympy objects
+in the symbols of :mod:`lib.symbols` (functions of time, so ``diff(x1, t)`` is ẋ1):
+
+>>> from lib import approach1
+>>> approach1.generalized_forces().T
+Matrix([[f_1x + f_2x, f_1y + f_2y, -f_2x*h*sin(theta(t)) + f_2y*h*cos(theta(t))]])
+
+The equations of motion are d/dt(∂L/∂q̇) − ∂L/∂q = Q, in matrix form
+M(q) q̈ + c(q, q̇) + g(q) = Q (:func:`mass_matrix`, :func:`velocity_terms`,
+:func:`gravity_terms`), and :func:`accelerations` evaluates q̈ numerically.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+import sympy as sp
+
+from lib.exercise1 import system
+from lib.symbols import ex1, t, to_plain
+
+__all__ = [
+    "COORDINATES",
+    "accelerations",
+    "coordinate_jacobian",
+    "coordinate_map",
+    "equations_of_motion",
+    "forcing",
+    "generalized_forces",
+    "gravity_terms",
+    "lagrange_terms",
+    "lagrangian",
+    "mass_matrix",
+    "velocity_map",
+    "velocity_terms",
+]
+
+#: The generalized coordinates of Approach 1, in the order of every vector and matrix here.
+COORDINATES = (ex1.x1, ex1.y1, ex1.theta)
+_q = sp.Matrix(COORDINATES)
+_q_dot = _q.diff(t)
+_q_ddot = _q_dot.diff(t)
+
+
+def coordinate_map() -> sp.ImmutableMatrix:
+    """q2(q) = q1 + h (cos θ, sin θ): where the rod puts particle 2."""
+    return sp.ImmutableMatrix(ex1.q2_of(ex1.q1, ex1.theta))
+
+
+def coordinate_jacobian(point: int = 2) -> sp.ImmutableMatrix:
+    """∂q_i/∂q (2×3), which maps virtual displacements: δq_i = (∂q_i/∂q) δq.
+
+    For particle 2, δq2 = δq1 + h (−sin θ, cos θ) δθ; for particle 1 it is [I₂ 0].
+    """
+    position = ex1.q1 if point == 1 else coordinate_map()
+    return sp.ImmutableMatrix(sp.Matrix(position).jacobian(_q))
+
+
+def velocity_map() -> sp.ImmutableMatrix:
+    """q̇2 = (∂q2/∂q) q̇ = q̇1 + h θ̇ (−sin θ, cos θ)."""
+    return sp.ImmutableMatrix(coordinate_jacobian(2) * _q_dot)
+
+
+@cache
+def generalized_forces() -> sp.ImmutableMatrix:
+    """Q, the coefficients of δq in the applied forces' virtual work f1·δq1 + f2·δq2:
+
+    Q = (∂q1/∂q)ᵀ f1 + (∂q2/∂q)ᵀ f2 = (f1 + f2, f2ᵀ h (−sin θ, cos θ)).
+
+    Gravity is left in the potential energy, not in Q.
+    """
+    Q = coordinate_jacobian(1).T * ex1.f1 + coordinate_jacobian(2).T * ex1.f2
+    return sp.ImmutableMatrix(sp.expand(Q))
+
+
+@cache
+def lagrangian() -> sp.Expr:
+    """L(q, q̇) = T − V with q2 and q̇2 expressed by the coordinate map:
+
+    L = ½ m1 |q̇1|² + ½ m2 |q̇1 + h θ̇ (−sin θ, cos θ)|² − m1 g y1 − m2 g (y1 + h sin θ).
+    """
+    T = system.kinetic_energy(ex1.q1.diff(t), velocity_map())
+    V = system.potential_energy(ex1.q1, coordinate_map())
+    return sp.expand(sp.trigsimp(sp.expand(T - V)))
+
+
+@cache
+def lagrange_terms() -> dict:
+    """For each coordinate q_i: (∂L/∂q̇_i, d/dt ∂L/∂q̇_i, ∂L/∂q_i), simplified — every partial
+    derivative the chapter shows, keyed by the coordinate."""
+    L = lagrangian()
+    terms = {}
+    for q, q_dot in zip(COORDINATES, _q_dot, strict=True):
+        momentum = sp.factor_terms(sp.expand(L.diff(q_dot)))
+        terms[q] = (
+            momentum,
+            sp.factor_terms(sp.expand(momentum.diff(t))),
+            sp.factor_terms(sp.expand(L.diff(q))),
+        )
+    return terms
+
+
+@cache
+def equations_of_motion() -> tuple[sp.Eq, ...]:
+    """The three Euler–Lagrange equations d/dt(∂L/∂q̇_i) − ∂L/∂q_i = Q_i."""
+    Q = generalized_forces()
+    return tuple(
+        sp.Eq(sp.factor_terms(sp.expand(d_dt - partial)), Q[i])
+        for i, (_, d_dt, partial) in enumerate(lagrange_terms().values())
+    )
+
+
+@cache
+def mass_matrix() -> sp.ImmutableMatrix:
+    """M(q) = ∂²L/∂q̇∂q̇ — the coefficients of q̈ in the equations of motion."""
+    L = lagrangian()
+    return sp.ImmutableMatrix(sp.hessian(L, _q_dot).applyfunc(sp.factor_terms))
+
+
+def _left_sides() -> sp.Matrix:
+    return sp.Matrix([eq.lhs for eq in equations_of_motion()])
+
+
+@cache
+def gravity_terms() -> sp.ImmutableMatrix:
+    """g(q) = ∂V/∂q, the gravity part of the equations (here (0, (m1 + m2) g, m2 g h cos θ))."""
+    V = system.potential_energy(ex1.q1, coordinate_map())
+    return sp.ImmutableMatrix(sp.Matrix([V]).jacobian(_q).T)
+
+
+@cache
+def velocity_terms() -> sp.ImmutableMatrix:
+    """c(q, q̇): what is left of the left sides without the q̈ and gravity terms — the
+    centripetal terms quadratic in the velocities."""
+    rest = _left_sides() - mass_matrix() * _q_ddot - gravity_terms()
+    return sp.ImmutableMatrix(sp.expand(rest).applyfunc(sp.factor_terms))
+
+
+@cache
+def forcing() -> sp.ImmutableMatrix:
+    """Q − c − g, so that the equations read M(q) q̈ = forcing (sympy.physics.mechanics'
+    naming)."""
+    return sp.ImmutableMatrix(generalized_forces() - velocity_terms() - gravity_terms())
+
+
+@cache
+def _compiled():
+    accelerations_ = mass_matrix().LUsolve(forcing()).applyfunc(sp.cancel)
+    return system.lambdify_plain(to_plain(accelerations_, COORDINATES))
+
+
+def accelerations(params, state, forces) -> dict:
+    """(ẍ1, ÿ1, θ̈) from Approach 1's own equations, M(q) q̈ = Q − c − g.
+
+    Inputs and bad-input errors: see :mod:`lib.exercise1.system`. Example, the rod at rest and
+    horizontal with no applied force — both particles fall freely:
+
+    >>> a = accelerations({"m1": 1.0, "m2": 2.0, "h": 0.5, "g": 9.81},
+    ...                   {"x1": 0, "y1": 0, "theta": 0, "x1_dot": 0, "y1_dot": 0, "theta_dot": 0},
+    ...                   {"f1": (0, 0), "f2": (0, 0)})
+    >>> {k: round(v, 12) for k, v in a.items()}
+    {'x1_ddot': 0.0, 'y1_ddot': -9.81, 'theta_ddot': 0.0}
+    """
+    arguments = system.numeric_inputs(params, state, forces)
+    return system.evaluate(_compiled(), arguments, ("x1_ddot", "y1_ddot", "theta_ddot"))

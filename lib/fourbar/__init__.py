@@ -1,0 +1,51 @@
+"""Exercise 2: the four-bar linkage — kinematics, Euler–Lagrange and Newton–Euler.
+
+The conventions (geometry, branches, pin-force signs) are stated once, in
+:mod:`lib.fourbar.linkage`. The package hands on the public names of its modules, so that
+``from lib import fourbar`` is all a chapter needs:
+
+>>> from lib import fourbar
+>>> lb = fourbar.FourBar(a=1.0, h=3.0, b=2.5, g=3.0, m1=1.0, m2=2.0, m3=1.5)
+>>> fourbar.grashof(lb).label
+'crank-rocker'
+>>> round(float(fourbar.inverse_dynamics(lb, theta=0.5, theta_dot=2.0, theta_ddot=0.0)["tau"]), 6)
+11.788048
+
+Modules:
+
+- :mod:`lib.fourbar.linkage`   the linkage (:class:`FourBar`), its conventions, Grashof
+- :mod:`lib.fourbar.mistakes`  the worked solution's four-bar equations, as written
+"""
+
+from lib.fourbar.linkage import (
+    ASSEMBLY_TOLERANCE,
+    BRANCHES,
+    LAMBDA,
+    METHODS,
+    PARAMETERS,
+    TOGGLE_TOLERANCE,
+    FourBar,
+    GrashofResult,
+    acceleration_ratios,
+    centres_of_mass,
+    closure,
+    constrained_lagrange_equations,
+    euler_lagrange_torque,
+    generalized_dynamics,
+    generalized_inertia,
+    grashof,
+    inverse_dynamics,
+    kinetic_energy,
+    loop_closure,
+    newton_euler_equations,
+    potential_energy,
+    velocity_ratios,
+)
+
+__all__ = [
+    "ASSEMBLY_TOLERANCE", "BRANCHES", "LAMBDA", "METHODS", "PARAMETERS", "TOGGLE_TOLERANCE",
+    "FourBar", "GrashofResult", "acceleration_ratios", "centres_of_mass", "closure",
+    "constrained_lagrange_equations", "euler_lagrange_torque", "generalized_dynamics",
+    "generalized_inertia", "grashof", "inverse_dynamics", "kinetic_energy", "loop_closure",
+    "newton_euler_equations", "potential_energy", "velocity_ratios",
+]

@@ -1,0 +1,36 @@
+"""Planted mistakes for lib/exercise1/approach1.py (see tests/mutation_check.py)."""
+
+MODULE = "lib/exercise1/approach1.py"
+TESTS = ["tests/exercise1/test_approach1.py"]
+MUTANTS = [
+    (
+        "f2 does virtual work through δq1 only (θ's generalized force lost)",
+        "coordinate_jacobian(1).T * ex1.f1 + coordinate_jacobian(2).T * ex1.f2",
+        "coordinate_jacobian(1).T * ex1.f1 + coordinate_jacobian(1).T * ex1.f2",
+    ),
+    (
+        "L = T + V",
+        "return sp.expand(sp.trigsimp(sp.expand(T - V)))",
+        "return sp.expand(sp.trigsimp(sp.expand(T + V)))",
+    ),
+    (
+        "Euler–Lagrange with the wrong sign of ∂L/∂q",
+        "sp.Eq(sp.factor_terms(sp.expand(d_dt - partial)), Q[i])",
+        "sp.Eq(sp.factor_terms(sp.expand(d_dt + partial)), Q[i])",
+    ),
+    (
+        "velocity terms dropped from the accelerations",
+        "return sp.ImmutableMatrix(generalized_forces() - velocity_terms() - gravity_terms())",
+        "return sp.ImmutableMatrix(generalized_forces() - gravity_terms())",
+    ),
+    (
+        "gravity counted twice",
+        "rest = _left_sides() - mass_matrix() * _q_ddot - gravity_terms()",
+        "rest = _left_sides() - mass_matrix() * _q_ddot",
+    ),
+    (
+        "q̇2 computed from the Jacobian of particle 1",
+        "return sp.ImmutableMatrix(coordinate_jacobian(2) * _q_dot)",
+        "return sp.ImmutableMatrix(coordinate_jacobian(1) * _q_dot)",
+    ),
+]

@@ -1,0 +1,36 @@
+"""Planted mistakes for lib/exercise1/equivalence.py (see tests/mutation_check.py)."""
+
+MODULE = "lib/exercise1/equivalence.py"
+TESTS = ["tests/exercise1/test_equivalence.py"]
+MUTANTS = [
+    (
+        "θ projection along the rod instead of across it",
+        "n = sp.Matrix([-_s, _c])  # across the rod",
+        "n = sp.Matrix([_c, _s])  # across the rod",
+    ),
+    (
+        "x sum with particle 2's y equation",
+        "E_b[0] + E_b[2], E_a[0]),",
+        "E_b[0] + E_b[3], E_a[0]),",
+    ),
+    (
+        "λ defined without the factor 2",
+        "(2 * ex1.h**2)",
+        "(ex1.h**2)",
+    ),
+    (
+        "third row of Tᵀ with q1 × f of the wrong sign",
+        "q1_cross = sp.Matrix([[ex1.y1, -ex1.x1]])",
+        "q1_cross = sp.Matrix([[-ex1.y1, ex1.x1]])",
+    ),
+    (
+        "residuals as lhs + rhs",
+        "difference = eq.lhs - eq.rhs",
+        "difference = eq.lhs + eq.rhs",
+    ),
+    (
+        "every step holds",
+        "return bool(r.is_zero_matrix) if isinstance(r, sp.MatrixBase) else r == 0",
+        "return True",
+    ),
+]
