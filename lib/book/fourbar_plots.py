@@ -32,7 +32,8 @@ from matplotlib.artist import Artist
 from matplotlib.lines import Line2D
 
 from lib import fourbar
-from lib.book.drawing import ACCENT, GREY, INK, WIDTH_IN, DrawingFigure, com, link, pin
+from lib.book import drawing
+from lib.book.drawing import ACCENT, GREY, INK, WIDTH_IN, DrawingFigure
 
 __all__ = [
     "LinkageArtists",
@@ -180,17 +181,17 @@ def draw_linkage(ax, lb: fourbar.FourBar, theta: float, branch: str = "open", *,
     links = []
     for name, (start, end) in zip(("crank", "coupler", "rocker"), ((O, A), (A, B), (C, B)),
                                   strict=True):
-        line = link(ax, start, end, gid=name)
+        line = drawing.link(ax, start, end, gid=name)
         line.set(color=color, alpha=alpha, lw=lw, zorder=zorder)
         links.append(line)
     pins = {}
     for name, point in zip("OABC", (O, A, B, C), strict=True):
-        pins[name] = pin(ax, tuple(point))
+        pins[name] = drawing.pin(ax, tuple(point))
         pins[name].set(alpha=alpha, zorder=zorder + 1)
     marks = []
     if centres:
         for start, end in ((O, A), (A, B), (C, B)):
-            patches = com(ax, tuple((start + end) / 2), radius=0.06)
+            patches = drawing.com(ax, tuple((start + end) / 2), radius=0.06)
             for patch in patches:
                 patch.set(alpha=alpha, zorder=zorder + 1)
             marks.append(patches)
@@ -203,7 +204,7 @@ def draw_linkage(ax, lb: fourbar.FourBar, theta: float, branch: str = "open", *,
     supports = []
     if ground:
         for point in (O, C):
-            supports += ground(ax, tuple(point))
+            supports += drawing.ground(ax, tuple(point))
     return LinkageArtists(lb, branch, float(theta), p, *links, pins, marks, texts, supports)
 
 

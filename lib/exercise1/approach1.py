@@ -8,7 +8,7 @@ so three independent coordinates describe the system and no constraint force app
 function below is one step of the derivation, as the chapter shows it; all return sympy objects
 in the symbols of :mod:`lib.symbols` (functions of time, so ``diff(x1, t)`` is ẋ1):
 
->>> from lib import approach1
+>>> from lib.exercise1 import approach1
 >>> approach1.generalized_forces().T
 Matrix([[f_1x + f_2x, f_1y + f_2y, -f_2x*h*sin(theta(t)) + f_2y*h*cos(theta(t))]])
 

@@ -10,7 +10,7 @@ convention (the homework's): with it, the rod pulls on particle 1 with 2λ(q1 �
 is tension. Each function below is one step of the derivation, as the chapter shows it; all
 return sympy objects in the symbols of :mod:`lib.symbols`:
 
->>> from lib import approach2
+>>> from lib.exercise1 import approach2
 >>> approach2.rod_force()[0].T
 Matrix([[2*(x1(t) - x2(t))*lambda(t), 2*(y1(t) - y2(t))*lambda(t)]])
 
@@ -354,7 +354,19 @@ def stabilized_constraint_acceleration() -> sp.Eq:
 
 
 @cache
-def _compiled_cartesian():
+def cartesian_acceleration_function():
+    """The numeric function ``f(m1, m2, h, g, *state, f1x, f1y, f2x, f2y, alpha, beta)`` →
+    ``[ẍ1, ÿ1, ẍ2, ÿ2, λ]``, lambdified once (cached) from :func:`equations_of_motion` and
+    :func:`stabilized_constraint_acceleration`; ``state`` in the order of
+    :data:`lib.exercise1.system.CARTESIAN_STATE_KEYS`.
+
+    It checks nothing: it is for integrators, which call it many times after
+    :func:`cartesian_accelerations` has checked the inputs once.
+
+    >>> f = cartesian_acceleration_function()
+    >>> [round(float(v), 12) for v in f(1, 1, 1, 0, 0, 0, 1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 0, 0)]
+    [2.0, 0.0, -2.0, 0.0, -1.0]
+    """
     unknowns = [*_q_ddot, ex1.lam]
     stabilized = stabilized_constraint_acceleration()
     equations = [eq.lhs - eq.rhs for eq in equations_of_motion()]
@@ -390,5 +402,5 @@ def cartesian_accelerations(params, state, forces, alpha=0.0, beta=0.0) -> dict:
     arguments = system.numeric_inputs(params, state, forces, system.CARTESIAN_STATE_KEYS)
     names = ("x1_ddot", "y1_ddot", "x2_ddot", "y2_ddot", "lam")
     return system.evaluate(
-        lambda *a: _compiled_cartesian()(*a, alpha, beta), arguments, names
+        lambda *a: cartesian_acceleration_function()(*a, alpha, beta), arguments, names
     )

@@ -13,7 +13,7 @@ V̇ = (q̈1 − θ̈ J q1 − θ̇ J q̇1, θ̈) they become equations in Approa
 (:func:`equations_in_generalized_accelerations`), and :func:`accelerations` evaluates those
 numerically. Every function returns sympy objects in the symbols of :mod:`lib.symbols`:
 
->>> from lib import newton_euler
+>>> from lib.exercise1 import newton_euler
 >>> newton_euler.twist().T
 Matrix([[y1(t)*Derivative(theta(t), t) + Derivative(x1(t), t),
          -x1(t)*Derivative(theta(t), t) + Derivative(y1(t), t), Derivative(theta(t), t)]])

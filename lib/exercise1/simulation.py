@@ -86,7 +86,7 @@ def simulate_cartesian(params, state, forces, *, t_end: float, dt: float,
     approach2.cartesian_accelerations(params, start, forces, alpha, beta)  # checks the inputs
     arguments = system.numeric_inputs(params, start, forces, _CARTESIAN)
     p, f = arguments[:4], arguments[-4:]
-    compiled = approach2._compiled_cartesian()
+    compiled = approach2.cartesian_acceleration_function()
 
     def rhs(_t, y):
         q_ddot = compiled(*p, *y, *f, alpha, beta)[:4]

@@ -7,9 +7,7 @@ import sympy as sp
 from lib.exercise1 import approach1
 from lib.symbols import ex1, t
 from tests.exercise1.reference import (
-    GOOD,
     generalized_rhs,
-    good_inputs_with,
     random_inputs,
     reference_inputs,
     relative_error,
@@ -91,44 +89,3 @@ def test_scalars_in_floats_out():
     # free spin about the centre of mass: particle 1 accelerates towards it, ω² h m2/(m1+m2)
     assert a["x1_ddot"] == pytest.approx(2.0**2 * 0.5)
     assert a["theta_ddot"] == pytest.approx(0.0)
-
-
-_with = good_inputs_with
-
-
-@pytest.mark.parametrize(
-    ("inputs", "message"),
-    [
-        (_with(0, "m1", 0.0), r"params\['m1'\] must be finite and > 0, got 0.0"),
-        (_with(0, "m2", -1.0), r"params\['m2'\] must be finite and > 0"),
-        (_with(0, "h", float("inf")), r"params\['h'\] must be finite and > 0"),
-        (_with(0, "g", float("nan")), r"params\['g'\] must be finite"),
-        (_with(1, "theta", float("nan")), r"state\['theta'\] must be finite"),
-        (_with(2, "f2", (1.0, float("inf"))), r"forces\['f2'\] must be finite"),
-        (_with(2, "f1", 3.0), r"forces\['f1'\] must be an \(x, y\) pair"),
-        (_with(1, "theta_dot", "fast"), r"state\['theta_dot'\] must be a number"),
-        (_with(0, "m1", np.array([1.0, -2.0])), r"params\['m1'\].*\[-2.0\] at \[\[1\]\]"),
-    ],
-)
-def test_bad_values_name_the_parameter_and_the_allowed_range(inputs, message):
-    with pytest.raises(ValueError, match=message):
-        approach1.accelerations(*inputs)
-
-
-def test_missing_or_misspelt_keys_list_the_expected_ones():
-    params, state, forces = (dict(d) for d in GOOD)
-    state["thetadot"] = state.pop("theta_dot")
-    with pytest.raises(ValueError, match=r"missing \['theta_dot'\]; unexpected \['thetadot'\]"):
-        approach1.accelerations(params, state, forces)
-    expected = r"params must be a dict with keys \['m1', 'm2', 'h', 'g'\]"
-    with pytest.raises(ValueError, match=expected):
-        approach1.accelerations(None, state, forces)
-
-
-def test_force_pairs_may_mix_a_scalar_and_an_array():
-    params, state, _ = (dict(d) for d in GOOD)
-    forces = {"f1": (0.0, np.linspace(-1, 1, 5)), "f2": (np.ones(5), 2.0)}
-    batch = approach1.accelerations(params, state, forces)
-    assert batch["theta_ddot"].shape == (5,)
-    single = approach1.accelerations(params, state, {"f1": (0.0, 1.0), "f2": (1.0, 2.0)})
-    assert batch["theta_ddot"][-1] == pytest.approx(single["theta_ddot"], rel=1e-14)

@@ -1,0 +1,64 @@
+"""lib/grading/fingerprints/exercise1.py: the points are where they should be, the reference
+values are the equations of motion (checked against sympy.physics.mechanics, not lib), and
+every mistake's fingerprint can be told from the right answer."""
+
+import numpy as np
+import pytest
+
+from lib.grading.fingerprints import exercise1 as fp
+from tests.exercise1.reference import cartesian_rhs, generalized_rhs
+
+
+@pytest.fixture(scope="module")
+def points():
+    return fp.exercise1_points(np.random.default_rng(11), 16)
+
+
+def _inputs(P):
+    return [P[k] for k in ("m1", "m2", "h", "g", "f1x", "f1y", "f2x", "f2y")]
+
+
+def test_random_angles_keep_away_from_the_axes_and_the_special_angles_come_last(points):
+    theta = points["theta"]
+    random, special = theta[:-len(fp.SPECIAL_ANGLES)], theta[-len(fp.SPECIAL_ANGLES):]
+    assert np.all(np.abs(np.sin(random)) > 0.15) and np.all(np.abs(np.cos(random)) > 0.15)
+    np.testing.assert_array_equal(special, fp.SPECIAL_ANGLES)
+
+
+def test_particle_2_is_where_the_rod_puts_it(points):
+    P = points
+    c, s = np.cos(P["theta"]), np.sin(P["theta"])
+    np.testing.assert_allclose(P["x2"], P["x1"] + P["h"] * c, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(P["y2"], P["y1"] + P["h"] * s, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(P["x2_dot"], P["x1_dot"] - P["h"] * s * P["theta_dot"],
+                               rtol=0, atol=1e-12)
+
+
+def test_the_reference_is_what_lagranges_method_derives(points):
+    P = points
+    got = fp.exercise1_reference(P)
+    q = [P["x1"], P["y1"], P["theta"]]
+    u = [P["x1_dot"], P["y1_dot"], P["theta_dot"]]
+    expected = generalized_rhs()(*_inputs(P), *q, *u)
+    for key, value in zip(("x1_ddot", "y1_ddot", "theta_ddot"), expected, strict=True):
+        np.testing.assert_allclose(got[key], value, rtol=1e-10, atol=1e-10, err_msg=key)
+    q = [P["x1"], P["y1"], P["x2"], P["y2"]]
+    u = [P["x1_dot"], P["y1_dot"], P["x2_dot"], P["y2_dot"]]
+    *accelerations, lam = cartesian_rhs()(*_inputs(P), *q, *u)
+    for key, value in zip(("x1_ddot", "y1_ddot", "x2_ddot", "y2_ddot"), accelerations,
+                          strict=True):
+        np.testing.assert_allclose(got[key], value, rtol=1e-10, atol=1e-10, err_msg=key)
+    np.testing.assert_allclose(got["lam"], lam, rtol=1e-10, atol=1e-10)  # the book's λ
+
+
+@pytest.mark.parametrize("part", ["1a", "1b", "1c"])
+def test_every_mistake_is_told_from_the_right_answer(points, part):
+    right = fp.exercise1_reference(points)
+    mistakes = fp.exercise1_mistakes(part, points)
+    assert len({m["id"] for m in mistakes}) == len(mistakes) >= 4
+    for mistake in mistakes:
+        assert mistake["id"].startswith(part + ".") and mistake["hint"]
+        assert set(mistake["values"]) == set(fp.ACCELERATIONS)
+        apart = max(np.max(np.abs(mistake["values"][k] - right[k]) / (1 + np.abs(right[k])))
+                    for k in fp.ACCELERATIONS)
+        assert apart > 1e-3, mistake["id"]
