@@ -4,7 +4,8 @@ Rows:
 
 - the symbolic derivation (every named equation of lib.fourbar) in a fresh Python process, so
   that no cache is warm; baseline: the same process's ``import lib.fourbar`` (sympy included);
-- lambdifying the numeric functions once after it (the rest of the first call's cost);
+- lambdifying the numeric functions once after it (the rest of the first call's cost),
+  with :func:`lib.fourbar.numeric.lambdify_all`;
 - ``inverse_dynamics`` over 1e5 crank angles as one vectorized call, Newton–Euler (default) and
   Euler–Lagrange τ; baseline: a plain Python loop calling it once per sample, timed over
   fewer samples in the same run and scaled to 1e5.
@@ -31,12 +32,13 @@ _COLD = """
 import json, time
 start = time.perf_counter()
 from lib import fourbar as fb
+from lib.fourbar import numeric
 imported = time.perf_counter()
 fb.velocity_ratios(); fb.acceleration_ratios(); fb.kinetic_energy(); fb.potential_energy()
 fb.generalized_inertia(); fb.euler_lagrange_torque(); fb.constrained_lagrange_equations()
 fb.newton_euler_equations()
 derived = time.perf_counter()
-fb._f_ratios(); fb._f_euler_lagrange(); fb._f_newton_euler(); fb._f_constrained_lagrange()
+numeric.lambdify_all()
 lambdified = time.perf_counter()
 print(json.dumps({"import": imported - start, "derive": derived - imported,
                   "lambdify": lambdified - derived}))

@@ -13,37 +13,51 @@ The conventions (geometry, branches, pin-force signs) are stated once, in
 
 Modules:
 
-- :mod:`lib.fourbar.linkage`   the linkage (:class:`FourBar`), its conventions, Grashof
-- :mod:`lib.fourbar.mistakes`  the worked solution's four-bar equations, as written
+- :mod:`lib.fourbar.linkage`       the linkage (:class:`FourBar`), its conventions, Grashof
+- :mod:`lib.fourbar.kinematics`    loop closure, velocity and acceleration ratios, centres of
+  mass (symbolic)
+- :mod:`lib.fourbar.lagrange`      energies, generalized inertia, Euler–Lagrange torque,
+  constrained Lagrange equations (symbolic)
+- :mod:`lib.fourbar.newton_euler`  Newton–Euler per link in screw form, the 9×9 system
+  (symbolic)
+- :mod:`lib.fourbar.numeric`       closure, inverse dynamics and the one-coordinate model,
+  lambdified once from the symbolic results
+- :mod:`lib.fourbar.mistakes`      the worked solution's four-bar equations, as written
 """
 
+from lib.fourbar.kinematics import (
+    DDPHI,
+    DDPSI,
+    DPHI,
+    DPSI,
+    acceleration_ratios,
+    centres_of_mass,
+    loop_closure,
+    velocity_ratios,
+)
+from lib.fourbar.lagrange import (
+    LAMBDA,
+    constrained_lagrange_equations,
+    euler_lagrange_torque,
+    generalized_inertia,
+    kinetic_energy,
+    potential_energy,
+)
 from lib.fourbar.linkage import (
     ASSEMBLY_TOLERANCE,
     BRANCHES,
-    LAMBDA,
-    METHODS,
     PARAMETERS,
     TOGGLE_TOLERANCE,
     FourBar,
     GrashofResult,
-    acceleration_ratios,
-    centres_of_mass,
-    closure,
-    constrained_lagrange_equations,
-    euler_lagrange_torque,
-    generalized_dynamics,
-    generalized_inertia,
     grashof,
-    inverse_dynamics,
-    kinetic_energy,
-    loop_closure,
-    newton_euler_equations,
-    potential_energy,
-    velocity_ratios,
 )
+from lib.fourbar.newton_euler import newton_euler_equations
+from lib.fourbar.numeric import METHODS, closure, generalized_dynamics, inverse_dynamics
 
 __all__ = [
-    "ASSEMBLY_TOLERANCE", "BRANCHES", "LAMBDA", "METHODS", "PARAMETERS", "TOGGLE_TOLERANCE",
+    "ASSEMBLY_TOLERANCE", "BRANCHES", "DDPHI", "DDPSI", "DPHI", "DPSI", "LAMBDA", "METHODS",
+    "PARAMETERS", "TOGGLE_TOLERANCE",
     "FourBar", "GrashofResult", "acceleration_ratios", "centres_of_mass", "closure",
     "constrained_lagrange_equations", "euler_lagrange_torque", "generalized_dynamics",
     "generalized_inertia", "grashof", "inverse_dynamics", "kinetic_energy", "loop_closure",
