@@ -69,7 +69,8 @@ sphinx:
       default_mode: light
     # JavaScript served by the book itself (no CDN): `python3 -m lib.tasks book` fetches the
     # pinned packages into _build/vendor/ with npm, and Sphinx copies them into _static/.
-    # book/_static/ holds the book's own small scripts (widgets-offline.js, see lib/book/sphinx_extension.py).
+    # book/_static/ holds the book's own small scripts (widgets-offline.js, see
+    # lib/book/sphinx_extension.py).
     html_static_path: ["_build/vendor", "book/_static"]
     mathjax_path: mathjax/es5/tex-mml-chtml.js
     nb_ipywidgets_js:

@@ -188,8 +188,30 @@ def left_at_old_paths(root: Path) -> list[str]:
     return [f"lib/{name}.py" for name in OLD_MODULES if (root / "lib" / f"{name}.py").exists()]
 
 
+def readme_table_disagrees(root: Path) -> list[str]:
+    """The README's module table ("Layout") names every module outside lib/grading/ (which
+    has its own list, in its __init__.py), and every path it names exists."""
+    rows = [line for line in (root / "README.md").read_text().splitlines()
+            if line.startswith("| `lib/")]
+    bad, listed = [], set()
+    for row in rows:
+        cells = [cell.strip() for cell in row.strip("|").split("|")]
+        paths = [cells[0], *cells[-1].split(",")]
+        for path in (part.strip().strip("`") for part in paths):
+            if path.startswith(("lib/", "tests/")) and not (root / path).exists():
+                bad.append(f"README names {path}, which does not exist")
+        listed.add(cells[0].strip("`"))
+    for path in modules(root).values():
+        relative = str(path.relative_to(root))
+        if path.name == "__init__.py" or relative.startswith("lib/grading/"):
+            continue
+        if relative not in listed:
+            bad.append(f"README's module table does not list {relative}")
+    return bad
+
+
 RULES = [physics_imports_presentation, private_imports, long_modules, untested_modules,
-         stray_tests, misplaced_mutants, left_at_old_paths]
+         stray_tests, misplaced_mutants, left_at_old_paths, readme_table_disagrees]
 
 
 @pytest.mark.parametrize("rule", RULES, ids=lambda rule: rule.__name__)
@@ -203,7 +225,10 @@ def _tree(tmp_path: Path, files: dict[str, str]) -> Path:
     for relative, text in files.items():
         path = tmp_path / relative
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text)
+        if text is None:  # planted: the file is gone
+            path.unlink(missing_ok=True)
+        else:
+            path.write_text(text)
     return tmp_path
 
 
@@ -218,6 +243,9 @@ CLEAN = {
     "tests/test_planar.py": "", "tests/fourbar/test_kinematics.py": "",
     "tests/book/test_plots.py": "",
     "tests/mutants/planar.py": 'MODULE = "lib/planar.py"\n',
+    "README.md": "| `lib/planar.py` | twists | `tests/test_planar.py` |\n"
+                 "| `lib/fourbar/kinematics.py` | closure | `tests/fourbar/test_kinematics.py` |\n"
+                 "| `lib/book/plots.py` | plots | `tests/book/test_plots.py` |\n",
 }
 
 
@@ -261,6 +289,10 @@ def test_a_clean_tree_keeps_every_rule(tmp_path):
                  "not lib/fourbar.py", id="misplaced-mutants"),
     pytest.param(left_at_old_paths, {"lib/approach1.py": ""}, "lib/approach1.py",
                  id="old-path"),
+    pytest.param(readme_table_disagrees, {"lib/fourbar/lagrange.py": ""},
+                 "does not list lib/fourbar/lagrange.py", id="module-missing-from-readme"),
+    pytest.param(readme_table_disagrees, {"tests/book/test_plots.py": None},
+                 "names tests/book/test_plots.py", id="readme-names-a-missing-file"),
 ])
 def test_a_planted_violation_is_found(tmp_path, rule, files, expected):
     root = _tree(tmp_path, {**CLEAN, **files})

@@ -1,6 +1,6 @@
 // Loaded on pages with widgets, after require.js and before the widget manager (the order of
 // nb_ipywidgets_js in _config.yml). It lets @jupyter-widgets/html-manager 1.0.x work offline
-// with the book's MathJax 3; see lib/book_html.py for why each part is needed.
+// with the book's MathJax 3; see lib/book/sphinx_extension.py for why each part is needed.
 (function () {
   // Module names -> the widget manager served by this book, so its fonts resolve there too.
   var root = document.documentElement.dataset.content_root || "./";

@@ -9,8 +9,8 @@ artists it made, so that tests can read them.
 >>> ax = Figure().add_subplot()
 >>> pin(ax, (0.0, 0.0)).get_radius()
 0.055
->>> [round(float(x), 12) for x in perp([2.0, 0.0])]
-[0.0, 1.0]
+>>> [float(x) for x in perp([0.0, 2.0])]   # +90°: from +y to −x
+[-1.0, 0.0]
 """
 
 from __future__ import annotations

@@ -119,7 +119,7 @@ def _circle_intersection(p, r_p, q, r_q) -> np.ndarray:
 
     For the four-bar (p = A, q = C) the left point B has cross(B − A, B − C) > 0,
     i.e. sin(ψ − θ − φ) > 0: the "open" assembly. This is only what the drawing
-    needs; lib/fourbar/linkage.py (to be written) will own the linkage kinematics.
+    needs; the linkage kinematics are lib/fourbar/kinematics.py and lib.fourbar.closure.
     Raises ValueError when the circles do not meet.
     """
     p, q = np.asarray(p, dtype=float), np.asarray(q, dtype=float)

@@ -4,4 +4,5 @@ import sys
 
 from lib.grading.fingerprints import main
 
-sys.exit(main())
+if __name__ == "__main__":  # importing this module (pkgutil, doctest collection) runs nothing
+    sys.exit(main())
