@@ -3,8 +3,18 @@
 Modules:
 
 - :mod:`lib.grading.checks`       ``check(part, answer)`` for the student, ``grade(part, answer)``
-  for the grader: judges an answer by what it means, against fingerprints. Student-side: it
-  imports only sympy, numpy, :mod:`lib.symbols` and :mod:`lib.homework`.
+  for the grader: judges an answer by what it means, against fingerprints. Student-side, as
+  are the modules it dispatches to (below, up to linkage): they import only sympy, numpy,
+  :mod:`lib.symbols`, :mod:`lib.homework` and each other.
+- :mod:`lib.grading.answers`      an answer read: its equations as residuals, its symbols
+  matched by name to the exercise's placeholders (every spelling the book shows).
+- :mod:`lib.grading.evaluation`   the residuals' numbers at the fingerprint points, solved per
+  point as a linear system in the unknowns and compared with the reference.
+- :mod:`lib.grading.equations`    judges the equations of motion: 1a, 1b, 1c and 2a.
+- :mod:`lib.grading.proofs`       judges the proofs 1d and 1e (identities, confirmed symbolically).
+- :mod:`lib.grading.forces`       judges 2b: the actuation torque and the pin forces.
+- :mod:`lib.grading.feedback`     the verdict (``Result``) and the words of the feedback.
+- :mod:`lib.grading.timelimit`    the time limit every sympy call on an answer runs under.
 - :mod:`lib.grading.linkage`      exercise 2's inertia models and assembly branches: what an
   answer's agreement with each means (student-side, imported by checks).
 - :mod:`lib.grading.fingerprints` (instructor) computes the fingerprints from the reference

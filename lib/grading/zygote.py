@@ -57,7 +57,8 @@ PRELOAD = (
     # what the assignment's cells import
     "IPython.display", "sympy", "numpy", "sympy.physics.mechanics", "lib", "lib.symbols",
     "lib.homework", "lib.book", "lib.book.show", "lib.grading", "lib.grading.wire",
-    "lib.grading.checks",
+    "lib.grading.checks", "lib.grading.answers", "lib.grading.evaluation", "lib.grading.equations",
+    "lib.grading.proofs", "lib.grading.forces", "lib.grading.feedback", "lib.grading.timelimit",
 )
 
 

@@ -1,9 +1,12 @@
-"""The graded checks (lib.grading.checks) and their fingerprints (lib.grading.fingerprints).
+"""The graded checks end to end (lib.grading.checks) and their fingerprints
+(lib.grading.fingerprints).
 
 The corpus (tests/grading/corpus/answers.py) holds answers as a student types them — right ones
 in many forms, each common mistake, malformed and hostile ones — with the exact verdict, points
 and mistake ids each must get. The fingerprints are checked against independent evaluations,
-and the file against a fresh build; the time limit and check()'s output are tested directly.
+and the file against a fresh build; grade()'s time limit and check()'s output are tested
+directly. The parts of the checker have their own tests: test_answers, test_evaluation,
+test_equations, test_proofs, test_forces, test_feedback and test_timelimit.
 """
 
 import doctest
@@ -19,7 +22,7 @@ import pytest
 import sympy as sp
 
 from lib import fourbar
-from lib.grading import checks, fingerprints
+from lib.grading import checks, evaluation, fingerprints
 from lib.symbols import ex1, t
 from tests.exercise1 import reference as ref1
 from tests.grading.corpus.answers import CORPUS
@@ -151,6 +154,23 @@ def test_an_unreadable_fingerprint_file_is_undecided(tmp_path):
     assert result.verdict == "undecided" and "internal error" in result.feedback
 
 
+def test_the_fingerprints_are_read_once_and_shared(tmp_path):
+    # one cache per process, per path: every caller in it gets the same dict (a cell that
+    # clears it in a student's kernel touches that kernel's copy; the grader judges elsewhere)
+    assert checks.load_fingerprints() is checks.load_fingerprints()
+    copy = tmp_path / "fingerprints.json"
+    copy.write_text(fingerprints.PATH.read_text(encoding="utf-8"), encoding="utf-8")
+    assert checks.load_fingerprints(copy) is checks.load_fingerprints(str(copy))
+    assert checks.load_fingerprints(copy) is not checks.load_fingerprints()
+
+
+def test_in_a_graded_kernel_check_only_prints_a_line(monkeypatch, capsys):
+    monkeypatch.setenv(checks.QUIET_VARIABLE, "1")
+    checks.check("1a", answer_of(CASES["1a: reference form: three Eq, as derived"]))
+    assert capsys.readouterr().out == \
+        "check('1a'): not run here; the grader checks the answers after the notebook\n"
+
+
 def test_the_docstring_examples():
     assert doctest.testmod(checks, optionflags=doctest.NORMALIZE_WHITESPACE).failed == 0
 
@@ -169,18 +189,6 @@ def test_a_slow_answer_is_undecided_quickly(monkeypatch):
     result = checks.grade("1a", _pathological())
     assert time.monotonic() - start < 3.0
     assert result.verdict == "undecided" and "ran out of time" in result.feedback
-
-
-def test_time_limits_nest_and_restore_the_outer_one():
-    with pytest.raises(checks.TimeLimit):
-        with checks.time_limit(0.5):
-            with checks.time_limit(5.0):  # the inner block cannot outlive the outer
-                time.sleep(2.0)
-    with checks.time_limit(1.0):
-        with pytest.raises(checks.TimeLimit):
-            with checks.time_limit(0.05):
-                time.sleep(0.5)
-        time.sleep(0.1)  # the outer block's timer is re-armed, not fired early
 
 
 def test_outside_the_main_thread_grading_still_works():
@@ -281,18 +289,6 @@ def test_the_points_include_the_special_angles_on_both_branches():
     assert 15 <= np.sum(branches == "open") and 15 <= np.sum(branches == "crossed")
 
 
-def test_a_row_that_vanishes_or_blows_up_at_one_point_is_seen():
-    rng = np.random.default_rng(1)
-    A, b = rng.normal(size=(5, 3, 3)), rng.normal(size=(5, 3))
-    A[2, 1], b[2, 1] = A[2, 1] * 1e-12, b[2, 1] * 1e-12  # row 2 times cos θ at θ ≈ π/2
-    solution = checks._solve(A, b)
-    assert not solution.determined_at[2].any() and solution.determined_at[[0, 1, 3, 4]].all()
-    A[4, 0] *= 1e12
-    b[4, 0] *= 1e12
-    assert checks._solve(A, b).unbounded[4, 0]
-    assert checks._solve(A * 7.0, b * 7.0).unbounded.sum() == 1  # scaling does not matter
-
-
 def test_exercise2_points_close_the_loop_away_from_toggles():
     P = FINGERPRINTS["exercise2"]["points"]
     th, ph, ps = P["theta"], P["phi"], P["psi"]
@@ -372,7 +368,7 @@ def test_every_mistake_fingerprint_differs_from_the_reference():
             for group, model in zip(groups, models, strict=False):
                 reference = FINGERPRINTS["exercise1"]["reference"] if part[0] == "1" else \
                     FINGERPRINTS["exercise2"]["reference"][model]
-                share = max(1 - checks._agreement(v, reference[k], 1e-4)[0].mean()
+                share = max(1 - evaluation.agreement(v, reference[k], 1e-4)[0].mean()
                             for k, v in group.items())
                 assert share >= 0.9, (part, mistake["id"], model, share)
             assert mistake["name"] and len(mistake["hint"]) > 40
@@ -385,35 +381,7 @@ def test_mistake_ids_are_stable_and_unique():
     assert all(i.split(".")[0] in checks.PARTS for i in ids)
 
 
-# =========================================================================== the machinery
-def test_symbols_are_matched_by_name_not_identity():
-    # the grader rebuilds answers from text: symbols may come back without assumptions
-    m1, m2, h, g = sp.symbols("m1 m2 h g")
-    f1x, f1y, f2x, f2y = sp.symbols("f_1x f_1y f_2x f_2y")
-    x1, y1, th = (sp.Function(n)(t) for n in ("x1", "y1", "theta"))
-    s, c, w, a = sp.sin(th), sp.cos(th), th.diff(t), th.diff(t, 2)
-    answer = [(m1 + m2) * x1.diff(t, 2) - m2 * h * (s * a + c * w**2) - f1x - f2x,
-              (m1 + m2) * (y1.diff(t, 2) + g) + m2 * h * (c * a - s * w**2) - f1y - f2y,
-              m2 * h * (c * y1.diff(t, 2) - s * x1.diff(t, 2) + h * a + g * c)
-              - h * (f2y * c - f2x * s)]
-    assert checks.grade("1a", answer).verdict == "correct"
-
-
-def test_every_book_spelling_of_a_symbol_is_accepted_and_unknown_ones_get_the_book_name():
-    # the notation table's "in code" names (f1x), the sympy names (f_1x), Greek letters
-    assert checks.EX1.parameter("f1x") == checks.EX1.parameter("f_1x") == "f1x"
-    assert checks.EX1.function("θ") == checks.EX1.function("theta") == ("theta", 2)
-    assert checks.EX1.function("lam") == checks.EX1.function("λ") == ("lam", 0)
-    assert checks.EX2.parameter("FAx") == "F_Ax" and checks.EX2.parameter("I_1") == "I1"
-    assert checks.EX2.parameter("g") == "g" and checks.EX2.parameter("G") == "G"  # case counts
-    assert checks.EX1.parameter("G") is None
-    for entry in ex1.table:  # every "in code" name of the notation page that the checks use
-        if entry.name in checks.EX1.label or entry.name in ("x1", "theta", "lam"):
-            assert checks.EX1.parameter(entry.name) or checks.EX1.function(entry.name)
-    assert "did you mean f_1x (lib.symbols.ex1.f1x)?" in checks._did_you_mean("F1x", checks.EX1)
-    assert "exercise 2" in checks._did_you_mean("m3", checks.EX1)
-
-
+# =========================================================================== points and verdict
 def test_points_and_verdict_always_agree():
     for case in CORPUS:
         if case.part in ("2b", "1d", "1e"):
@@ -422,29 +390,3 @@ def test_points_and_verdict_always_agree():
                 assert result.points == result.max_points, case.name
             elif result.verdict == "wrong":
                 assert result.points < result.max_points, case.name
-
-
-def test_linear_system_extraction_is_exact():
-    # residuals 2u0 + 3u1 − 5 and u0 − u1 at every point: A, b recovered, u = (1, 1)
-    u0, u1 = checks.EX1.symbol["x1_ddot"], checks.EX1.symbol["y1_ddot"]
-    plain = checks._Plain([2 * u0 + 3 * u1 - 5, u0 - u1], {"x1_ddot", "y1_ddot"})
-    linear = checks._linear_system(checks._Compiled(plain, checks.EX1), {}, ["x1_ddot",
-                                                                         "y1_ddot"], 4)
-    assert linear.nonlinear == []
-    solution = checks._solve(linear.A, linear.b)
-    assert np.allclose(solution.u, 1.0) and solution.determined.all()
-    assert solution.consistent.all()
-
-
-def test_the_identity_confirmation_is_exact():
-    th = checks.EX1.symbol["theta"]
-    assert checks._vanishes(sp.sin(th) ** 2 + sp.cos(th) ** 2 - 1)
-    assert checks._vanishes(sp.sin(2 * th) - 2 * sp.sin(th) * sp.cos(th))
-    assert checks._vanishes(sp.tan(th) * sp.cos(th) - sp.sin(th))
-    assert not checks._vanishes(sp.sin(th) ** 2 - 1)
-
-
-def test_result_line_formats():
-    assert checks.Result("1d", "wrong", 7.5, 15, "Half.").line() == "✗ 1d — 7.5/15 points. Half."
-    line = checks.Result("1a", "undecided", 0, 10, "Slow.").line()
-    assert line.startswith("? 1a — undecided (flagged for a human)")

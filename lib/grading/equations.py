@@ -1,0 +1,395 @@
+"""Equations of motion judged by what they determine: parts 1a, 1b and 1c (exercise 1's
+accelerations, and λ) and 2a (the four-bar's equation in θ, which determines τ).
+
+An answer is solved at the fingerprint points for its unknowns (:func:`_motion`; τ for 2a) and
+compared with the reference there; a recognised mistake is named with its hint, a multiplier's
+convention (1b) is described. What the statement itself says about the accelerations — the
+rod's constant length, the coordinate map (:func:`q2_ddot`) — is added when an answer alone
+does not fix them. A wrong answer raises :class:`~lib.grading.feedback.Wrong`:
+
+>>> from lib.grading import checks
+>>> from lib.symbols import ex1, t
+>>> try:
+...     grade_motion("1a", [ex1.x1.diff(t, 2)], checks.load_fingerprints())
+... except Wrong as wrong:
+...     print(wrong.message)
+answer_1a has 1 equation; expected three equations, one per coordinate x1, y1, θ.
+>>> [float(x) for x in q2_ddot(1.0, 0.0, 0.0, 0.0, 0.0, 1.0)]  # turning from rest at θ = 0
+[0.0, 1.0]
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lib import homework
+from lib.grading import linkage
+from lib.grading.answers import (
+    EX1,
+    EX2,
+    EXPECTED,
+    PINS,
+    Plain,
+    in_placeholders,
+    labelled,
+    residuals,
+)
+from lib.grading.evaluation import (
+    COLLAPSE,
+    check_rank,
+    compare,
+    compile_answer,
+    linear_system,
+    matches,
+    model_fits,
+    solve,
+)
+from lib.grading.feedback import Result, Undecided, Wrong, state_text
+
+__all__ = ["grade_2a", "grade_motion", "model_note_wrong", "q2_ddot"]
+
+
+# =========================================================================== exercise 1
+_Q_DDOT = ("x1_ddot", "y1_ddot", "theta_ddot", "x2_ddot", "y2_ddot")
+_COUNT_WORDS = {3: "three", 4: "four"}
+
+
+@dataclass
+class _Motion:
+    """What an answer of equations of motion determines at the points."""
+
+    values: dict  # the five accelerations (those known), each (n,)
+    lam: np.ndarray | None  # λ, if the answer has it and determines it
+    notes: list  # sentences for the feedback
+    plain: Plain
+
+
+def _motion(part: str, answer, fp, name=None) -> _Motion:
+    """Solve an exercise 1 answer (1a, 1b or 1c) for its accelerations at the fingerprint
+    points. Raises Wrong for malformed or inconsistent answers."""
+    name = name or f"answer_{part}"
+    exprs = residuals(answer, name, EXPECTED[part])
+    _check_count(part, len(exprs), name)
+    plain = in_placeholders(exprs, EX1, name)
+    _check_variables(part, plain.used, name)
+    points = fp["exercise1"]["points"]
+    n = len(points["m1"])
+    unknowns = [k for k in (*_Q_DDOT, "lam") if k in plain.used]
+    linear = linear_system(compile_answer(plain, EX1), points, unknowns, n)
+    if linear.nonlinear:
+        raise Wrong(f"{name} is not linear in {labelled(EX1, linear.nonlinear)}: equations of "
+                    "motion are linear in the accelerations (and in λ). Look for a product "
+                    "or a power of them.")
+    A, b, unknowns, notes = _with_kinematics(linear.A, linear.b, unknowns, points, part)
+    solution = solve(A, b)
+    if solution.zero_rows:
+        rows = ", ".join(map(str, solution.zero_rows))
+        raise Wrong(f"Equation {rows} of {name} contains no acceleration and is not zero at "
+                    "the test states: it is not an equation of motion.")
+    check_rank(solution, unknowns, points, EX1, name, "the accelerations")
+    if not solution.consistent.all():
+        raise Wrong(f"{name} is inconsistent: no accelerations satisfy all of its equations "
+                    f"at {int((~solution.consistent).sum())} of {n} test points (one of them "
+                    "contradicts the others).")
+    values = dict(zip(unknowns, solution.u.T, strict=True))
+    lam = values.pop("lam", None)
+    return _Motion(_five(values, points), lam, notes, plain)
+
+
+def _check_count(part, count, name):
+    need = 4 if part == "1b" else 3
+    if count < need:
+        what = "the four Cartesian equations (one per coordinate x1, y1, x2, y2)" \
+            if part == "1b" else f"{_COUNT_WORDS[need]} equations, one per coordinate x1, y1, θ"
+        raise Wrong(f"{name} has {count} equation{'s' * (count != 1)}; expected {what}.")
+
+
+def _check_variables(part, used, name):
+    if part in ("1a", "1c") and "lam" in used:
+        why = "Approach 1's coordinates satisfy the constraint by construction" if part == "1a" \
+            else "the rod's force is internal to the body and cancels"
+        raise Wrong(f"{name} contains λ, but there is no multiplier here: {why}.")
+    if not used & set(_Q_DDOT):
+        raise Wrong(f"{name} contains no acceleration (no second time derivative such as "
+                    "ex1.x1.diff(t, 2)): equations of motion determine the accelerations.")
+    need = ("x1_ddot", "y1_ddot") if part == "1b" else ("x1_ddot", "y1_ddot", "theta_ddot")
+    missing = [k for k in need if k not in used]
+    if part == "1b" and "theta_ddot" not in used and not {"x2_ddot", "y2_ddot"} <= used:
+        missing += [k for k in ("x2_ddot", "y2_ddot") if k not in used]
+    if missing:
+        raise Wrong(f"{name} does not contain {labelled(EX1, missing)}: the equations must "
+                    "determine every coordinate's acceleration.")
+
+
+def _with_kinematics(A, b, unknowns, P, part):
+    """Append what the problem statement itself says about the accelerations when the answer
+    alone does not fix them: the rod's length is constant (c̈ = 0, for Cartesian unknowns) or
+    q̈2 is the second derivative of the coordinate map (when θ̈ and q̈2 both appear). Neither
+    is an answer: both are the statement's constraint."""
+    if solve(A, b).rank >= len(unknowns):
+        return A, b, unknowns, []
+    rows, rhs, notes = [], [], []
+    h, th, w = P["h"], P["theta"], P["theta_dot"]
+    s, c = np.sin(th), np.cos(th)
+    cartesian = [k for k in ("x2_ddot", "y2_ddot") if k in unknowns]
+    if "theta_ddot" in unknowns and cartesian:
+        keys = list(unknowns)
+        for k in ("x1_ddot", "y1_ddot"):
+            if k not in keys:
+                keys.append(k)
+        if "x2_ddot" in cartesian:
+            rows.append({"x2_ddot": 1.0, "x1_ddot": -1.0, "theta_ddot": h * s})
+            rhs.append(-h * c * w**2)
+        if "y2_ddot" in cartesian:
+            rows.append({"y2_ddot": 1.0, "y1_ddot": -1.0, "theta_ddot": -h * c})
+            rhs.append(-h * s * w**2)
+        notes.append("(q̈2 by the second derivative of q2 = q1 + h (cos θ, sin θ) was added.)")
+    elif cartesian and part == "1b":
+        keys = list(unknowns)
+        for k in ("x1_ddot", "y1_ddot", "x2_ddot", "y2_ddot"):
+            if k not in keys:
+                keys.append(k)
+        dx, dy = P["x1"] - P["x2"], P["y1"] - P["y2"]
+        vx, vy = P["x1_dot"] - P["x2_dot"], P["y1_dot"] - P["y2_dot"]
+        rows.append({"x1_ddot": dx, "y1_ddot": dy, "x2_ddot": -dx, "y2_ddot": -dy})
+        rhs.append(-(vx**2 + vy**2))
+        notes.append("(The rod's constraint at acceleration level, c̈ = 0, was added as the "
+                     "fifth equation.)")
+    else:
+        return A, b, unknowns, []
+    n = A.shape[0]
+    extended = np.zeros((n, A.shape[1] + len(rows), len(keys)))
+    extended[:, :A.shape[1], :len(unknowns)] = A
+    for i, r in enumerate(rows):
+        for key, coefficient in r.items():
+            extended[:, A.shape[1] + i, keys.index(key)] = coefficient
+    b = np.concatenate([b, np.array([np.broadcast_to(x, (n,)) for x in rhs]).T], axis=1)
+    return extended, b, keys, notes
+
+
+def _five(values: dict, P) -> dict:
+    """Complete the five accelerations where the others determine them: θ̈ from q̈2 − q̈1 across
+    the rod, q̈2 from θ̈ by the coordinate map."""
+    v = dict(values)
+    h, s, c, w = P["h"], np.sin(P["theta"]), np.cos(P["theta"]), P["theta_dot"]
+    cartesian = ("x1_ddot", "y1_ddot", "x2_ddot", "y2_ddot")
+    if "theta_ddot" not in v and all(k in v for k in cartesian):
+        v["theta_ddot"] = (-s * (v["x2_ddot"] - v["x1_ddot"]) + c * (v["y2_ddot"] - v["y1_ddot"])
+                           ) / h
+    if all(k in v for k in ("x1_ddot", "y1_ddot", "theta_ddot")):
+        x2, y2 = q2_ddot(h, P["theta"], w, v["x1_ddot"], v["y1_ddot"], v["theta_ddot"])
+        v.setdefault("x2_ddot", x2)
+        v.setdefault("y2_ddot", y2)
+    return {k: v[k] for k in _Q_DDOT if k in v}
+
+
+def q2_ddot(h, theta, theta_dot, x1_ddot, y1_ddot, theta_ddot):
+    """q̈2 by the second derivative of the coordinate map q2 = q1 + h (cos θ, sin θ):
+    q̈1 + h θ̈ (−sin θ, cos θ) − h θ̇² (cos θ, sin θ)."""
+    s, c = np.sin(theta), np.cos(theta)
+    return (x1_ddot - h * (c * theta_dot**2 + s * theta_ddot),
+            y1_ddot - h * (s * theta_dot**2 - c * theta_ddot))
+
+
+def _lambda_convention(lam, fp) -> str:
+    """Which multiplier convention the answer's λ has, compared with the book's (L̄ = T − V + λc,
+    c = |q1 − q2|² − h²): a constant ratio (±1, ±2, ±½) or ±2h (c = |q1 − q2| − h)."""
+    reference = fp["exercise1"]["reference"]["lam"]
+    h = fp["exercise1"]["points"]["h"]
+    usable = np.abs(reference) > 1e-6 * (np.sqrt(np.mean(reference**2)) + 1e-12)
+    if not usable.any():
+        return ""
+    ratio = lam[usable] / reference[usable]
+    for factor, per_length, text in _CONVENTIONS:
+        target = factor * (h[usable] if per_length else 1.0)
+        if np.allclose(ratio, target, rtol=1e-6, atol=0):
+            return text
+    return ("Your λ is a state-dependent multiple of the book's (another constraint function): "
+            "fine, the accelerations decide.")
+
+
+_BOOK = ("the book has L̄ = T − V + λc with c = |q1 − q2|² − h², whose force on particle 1 is "
+         "2λ(q1 − q2)")
+_CONVENTIONS = (
+    (1.0, False, f"λ has the book's convention ({_BOOK})."),
+    (-1.0, False, f"λ has the opposite sign to the book's, L̄ = T − V − λc ({_BOOK}): accepted."),
+    (2.0, False, "λ is twice the book's: your constraint is ½(|q1 − q2|² − h²), i.e. the rod "
+                 f"force λ(q1 − q2) ({_BOOK}): accepted."),
+    (-2.0, False, "λ is −2 times the book's: the constraint ½(|q1 − q2|² − h²) with the "
+                  f"opposite sign ({_BOOK}): accepted."),
+    (0.5, False, f"λ is half the book's: the constraint 2(|q1 − q2|² − h²) ({_BOOK}): accepted."),
+    (-0.5, False, f"λ is −½ times the book's ({_BOOK}): accepted."),
+    (2.0, True, f"λ is 2h times the book's: your constraint is |q1 − q2| − h ({_BOOK}): "
+                "accepted."),
+    (-2.0, True, "λ is −2h times the book's: the constraint |q1 − q2| − h with the opposite "
+                 f"sign ({_BOOK}): accepted."),
+)
+
+
+def grade_motion(part: str, answer, fp) -> Result:
+    """1a, 1b or 1c: the accelerations the answer determines, against the reference's at every
+    point (for 1b, λ's convention named). Raises Wrong or Undecided otherwise."""
+    motion = _motion(part, answer, fp)
+    reference = fp["exercise1"]["reference"]
+    tol = fp["tolerance"]
+    comparison = compare(motion.values, reference, tol)
+    n = len(reference["x1_ddot"])
+    # name the accelerations of the part's own coordinates (all five are compared)
+    own = ("x1_ddot", "y1_ddot", "x2_ddot", "y2_ddot") if part == "1b" else \
+        ("x1_ddot", "y1_ddot", "theta_ddot")
+    labels = labelled(EX1, [k for k in own if k in motion.values])
+    max_points = homework.part(part).points
+    if all(state == "right" for state, _ in comparison.values()):
+        feedback = [f"Correct: your equations give the right {labels} at all {n} test points."]
+        if part == "1b" and motion.lam is not None:
+            feedback.append(_lambda_convention(motion.lam, fp))
+        elif part == "1b":
+            feedback.append("(λ is eliminated in your answer.)")
+        return Result(part, "correct", max_points, max_points, " ".join(feedback + motion.notes))
+    if any(state == "close" for state, _ in comparison.values()) and \
+            not any(state == "wrong" for state, _ in comparison.values()):
+        raise Undecided(_close_message(comparison, EX1, n))
+    raise Wrong(*_wrong_motion(part, motion, comparison, fp, n))
+
+
+def _close_message(comparison, exercise, n) -> str:
+    close = [k for k, (state, _) in comparison.items() if state == "close"]
+    worst = max(count for state, count in comparison.values() if state == "close")
+    return (f"Your {labelled(exercise, close)} agree with the reference at most test points or "
+            f"nearly (off at {worst} of {n}): a branch of a square root or an arctangent, or "
+            "rounded numbers? A human will look at it.")
+
+
+def _wrong_motion(part, motion, comparison, fp, n):
+    """The feedback of a wrong answer of exercise 1: a recognised mistake, named, or which
+    accelerations are off, with cheap hints."""
+    tol = fp["tolerance"]
+    for mistake in fp["parts"][part]["mistakes"]:
+        if matches(motion.values, mistake["values"], tol):
+            return (f"✗ Recognised a common mistake: {mistake['name']}. {mistake['hint']}",
+                    (mistake["id"],))
+    shown = _Q_DDOT if part == "1b" else _Q_DDOT[:3]
+    wrong = [k for k in shown if k in comparison and comparison[k][0] != "right"] or \
+        [k for k, (state, _) in comparison.items() if state != "right"]
+    right = [k for k in shown if k in comparison and comparison[k][0] == "right"]
+    agree = f" ({labelled(EX1, right)} agree{'s' * (len(right) == 1)})." if right else "."
+    text = [f"Your equations solve for the accelerations, but {labelled(EX1, wrong)} "
+            f"differ{'s' * (len(wrong) == 1)} from the reference at "
+            f"{max(comparison[k][1] for k in wrong)} of {n} test points{agree}"]
+    text += _missing_inputs(motion.plain.used)
+    return " ".join(text), ()
+
+
+def _missing_inputs(used) -> list[str]:
+    """Cheap hints: parameters every correct answer contains."""
+    hints = []
+    if "g" not in used:
+        hints.append("g does not appear: gravity acts on both particles.")
+    forces = [k for k in ("f1x", "f1y", "f2x", "f2y") if k not in used]
+    if forces:
+        hints.append(f"{', '.join(forces)} do{'es' * (len(forces) == 1)} not appear: both "
+                     "applied forces act on the system.")
+    masses = [k for k in ("m1", "m2") if k not in used]
+    if masses:
+        hints.append(f"{', '.join(masses)} do{'es' * (len(masses) == 1)} not appear.")
+    return hints
+
+
+# =========================================================================== exercise 2
+# Which inertia models an answer is judged in and what its agreement on each assembly branch
+# means: lib.grading.linkage.
+
+
+def grade_2a(answer, fp) -> Result:
+    """2a: one equation, linear in τ, judged by the τ it gives at the points, in each inertia
+    model the answer may mean and on each assembly branch. Raises Wrong or Undecided otherwise."""
+    name = "answer_2a"
+    if isinstance(answer, (list, tuple)) and len(answer) == 1:
+        answer = answer[0]
+    exprs = residuals(answer, name, EXPECTED["2a"])
+    if len(exprs) != 1:
+        raise Wrong(f"{name} has {len(exprs)} equations; expected {EXPECTED['2a']} — with θ "
+                    "the only generalized coordinate there is one equation of motion.")
+    plain = in_placeholders(exprs, EX2, name)
+    pins = sorted(plain.used & set(PINS))
+    if pins:
+        raise Wrong(f"{name} contains the pin forces {', '.join(pins)}: they do no work and do "
+                    "not enter the Euler–Lagrange equation in θ.")
+    if "tau" not in plain.used:
+        raise Wrong(f"{name} does not contain τ (fourbar.tau): the equation of motion relates "
+                    "the actuation torque to the crank's motion.")
+    points = fp["exercise2"]["points"]
+    n = len(points["theta"])
+    linear = linear_system(compile_answer(plain, EX2), points, ["tau"], n)
+    if linear.nonlinear:
+        raise Wrong(f"{name} is not linear in τ: the torque enters the equation of motion "
+                    "linearly.")
+    coefficient, rhs = linear.A[:, 0, 0], linear.b[:, 0]
+    _check_coefficient(coefficient, points, name)
+    values = {"tau": rhs / coefficient}
+    tol = fp["tolerance"]
+    branches = points["branch"]
+    models = linkage.candidate_models(plain.used)
+    fits = {m: linkage.branch_fit(model_fits(values, fp, m)["tau"], branches) for m in models}
+    for wanted in ("both", linkage.STATED_BRANCH):
+        for model in models:
+            if fits[model] == wanted:
+                head = f"Correct: your equation gives the right τ at all {n} test points." \
+                    if wanted == "both" else "Correct: " + linkage.branch_sentence(
+                        "your equation is", model_fits(values, fp, model)["tau"], branches)
+                return Result("2a", "correct", 20, 20,
+                              " ".join(x for x in (head, linkage.MODEL_NOTES[model]) if x))
+    comparisons = {m: compare(values, fp["exercise2"]["reference"][m], tol) for m in models}
+    for model in models:
+        if comparisons[model]["tau"][0] == "close":
+            raise Undecided(_close_message(comparisons[model], EX2, n))
+    for model in models:
+        if fits[model] == linkage.OTHER_BRANCH:
+            raise Wrong(" ".join(x for x in (
+                linkage.other_branch_sentence("Your equation is", branches),
+                linkage.MODEL_NOTES[model]) if x), ("2a.other_branch",))
+    for model in models:
+        for mistake in fp["parts"]["2a"]["mistakes"]:
+            if matches(values, mistake["values"][model], tol):
+                raise Wrong(f"✗ Recognised a common mistake: {mistake['name']}. "
+                            f"{mistake['hint']}", (mistake["id"],))
+    model = models[0]
+    raise Wrong(" ".join([f"Your equation is linear in τ, but the τ it gives differs from the "
+                          f"reference at {comparisons[model]['tau'][1]} of {n} test points.",
+                          *_missing_inputs_2(plain.used), *model_note_wrong(models)]))
+
+
+def model_note_wrong(models) -> list[str]:
+    """The note on a wrong answer judged in two inertia models (one without I_i): it matches
+    neither."""
+    return [linkage.NEITHER_MODEL] if len(models) > 1 else []
+
+
+def _check_coefficient(coefficient, points, name):
+    """τ's coefficient in 2a must not vanish (nor blow up) at any point."""
+    n = len(coefficient)
+    typical = np.median(np.abs(coefficient))
+    vanishing = (np.abs(coefficient) <= 1e-12) | (np.abs(coefficient) < COLLAPSE * typical)
+    if vanishing.any():
+        at, guess = state_text(points, int(np.nonzero(vanishing)[0][0]))
+        raise Wrong(f"τ's coefficient in {name} is zero at {int(vanishing.sum())} of {n} test "
+                    f"points (at {at}{guess}): the equation does not determine τ there, while "
+                    "the equation of motion does at every state.")
+    if np.any(np.abs(coefficient) > typical / COLLAPSE):
+        at, guess = state_text(points, int(np.argmax(np.abs(coefficient))), "divided")
+        raise Wrong(f"At {at} {name} is unbounded{guess}: far larger than at every other test "
+                    "state, it is not defined there. Do not divide the equation by a factor "
+                    "that can vanish.")
+
+
+def _missing_inputs_2(used) -> list[str]:
+    hints = []
+    if "G" not in used:
+        hints.append("G does not appear: gravity acts on every link.")
+    masses = [k for k in ("m1", "m2", "m3") if k not in used]
+    if masses:
+        hints.append(f"{', '.join(masses)} do{'es' * (len(masses) == 1)} not appear: every link "
+                     "has mass.")
+    return hints

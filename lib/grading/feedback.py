@@ -1,0 +1,107 @@
+"""The verdict on an answer, and the words of its feedback.
+
+:class:`Result` is what :func:`lib.grading.checks.grade` returns. The modules that judge an
+answer raise :class:`Wrong` (with the reason, and the ids of any recognised mistakes) or
+:class:`Undecided` (flagged for a human), which ``grade`` turns into a Result. The helpers put
+what the student wrote (:func:`describe`) and the state where an answer fails
+(:func:`state_text`) into words, and never fail on an object of the student's
+(:func:`text_of`).
+
+>>> Result("1d", "wrong", 7.5, 15, "Half.").line()
+'✗ 1d — 7.5/15 points. Half.'
+>>> describe([1, 2]), describe(None)
+('a list of 2', 'None')
+>>> state_text({"theta": [1.5707963267949]}, 0)
+('θ = π/2', ' (multiplied by cos θ?)')
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+
+__all__ = ["Result", "Undecided", "Wrong", "describe", "state_text", "text_of"]
+
+
+@dataclass(frozen=True)
+class Result:
+    """The verdict on one answer: ``correct``, ``wrong`` or ``undecided`` (flagged for a human),
+    the points, and feedback that names any recognised mistake (``mistakes``: their ids)."""
+
+    part: str
+    verdict: str  # "correct" | "wrong" | "undecided"
+    points: float
+    max_points: int
+    feedback: str
+    mistakes: tuple[str, ...] = ()
+
+    def line(self) -> str:
+        """The one-line summary a check cell prints."""
+        if self.verdict == "undecided":
+            return (f"? {self.part} — undecided (flagged for a human), "
+                    f"{_number(self.points)}/{self.max_points} points so far. {self.feedback}")
+        mark = "✓" if self.verdict == "correct" else "✗"
+        return f"{mark} {self.part} — {_number(self.points)}/{self.max_points} points. " \
+               f"{self.feedback}"
+
+
+def _number(x) -> str:
+    return f"{x:g}"
+
+
+class Wrong(Exception):
+    """The answer is wrong (or malformed): the message says why."""
+
+    def __init__(self, message, mistakes=()):
+        super().__init__(message)
+        self.message, self.mistakes = message, tuple(mistakes)
+
+
+class Undecided(Exception):
+    """The check cannot decide: flagged for a human."""
+
+
+def text_of(value) -> str:
+    """str(value), or a placeholder when even that fails (an object of the student's)."""
+    try:
+        return str(value)
+    except Exception:  # any failure of a foreign __str__
+        return f"<{type(value).__name__}>"
+
+
+def describe(value) -> str:
+    """A short description of an object for the feedback: its type and, briefly, itself."""
+    kind = type(value).__name__
+    if isinstance(value, sp.MatrixBase):
+        return f"a {value.rows}×{value.cols} Matrix"
+    if isinstance(value, (list, tuple)):
+        return f"a {kind} of {len(value)}"
+    if isinstance(value, Mapping):
+        return f"a dict with keys {sorted(map(text_of, value))[:8]}"
+    if value is None:
+        return "None"
+    text = text_of(repr(str(value))) if isinstance(value, str) else \
+        text_of(value) if isinstance(value, (int, float, bool)) else ""
+    return f"{kind} {text[:40]}".strip() if text else f"a {kind}"
+
+
+_SPECIAL = ((0.0, "0"), (np.pi / 2, "π/2"), (-np.pi / 2, "−π/2"), (np.pi, "π"), (-np.pi, "π"))
+
+
+def _angle_text(value: float) -> str:
+    for angle, text in _SPECIAL:
+        if abs(value - angle) < 1e-9:
+            return text
+    return f"{value:.4g}"
+
+
+def state_text(points, p: int, how: str = "multiplied") -> tuple[str, str]:
+    """The state at point p for the feedback, and a guess at the factor that vanishes there:
+    ("θ = π/2", " (multiplied by cos θ?)")."""
+    theta = float(points["theta"][p])
+    guess = f" ({how} by cos θ?)" if abs(np.cos(theta)) < 1e-9 else \
+        f" ({how} by sin θ?)" if abs(np.sin(theta)) < 1e-9 else ""
+    return f"θ = {_angle_text(theta)}", guess

@@ -1,0 +1,54 @@
+"""The verdict and the words of the feedback (lib.grading.feedback): the line a check cell
+prints, descriptions of whatever a student assigned, and the state where an answer fails."""
+
+import numpy as np
+import sympy as sp
+
+from lib.grading.feedback import Result, Wrong, describe, state_text, text_of
+
+
+class Hostile:
+    """An object whose str and repr fail."""
+
+    def __str__(self):
+        raise RuntimeError("no str")
+
+    __repr__ = __str__
+
+
+def test_result_line_formats():
+    assert Result("1d", "wrong", 7.5, 15, "Half.").line() == "✗ 1d — 7.5/15 points. Half."
+    assert Result("1a", "correct", 10, 10, "Right.").line() == "✓ 1a — 10/10 points. Right."
+    line = Result("1a", "undecided", 0, 10, "Slow.").line()
+    assert line.startswith("? 1a — undecided (flagged for a human)")
+    assert line.endswith("0/10 points so far. Slow.")
+
+
+def test_wrong_carries_its_message_and_mistake_ids():
+    wrong = Wrong("Off.", ["1b.lambda_sign"])
+    assert (str(wrong), wrong.message, wrong.mistakes) == ("Off.", "Off.", ("1b.lambda_sign",))
+    assert Wrong("Off.").mistakes == ()
+
+
+def test_descriptions_name_the_kind_and_briefly_the_value():
+    assert describe(sp.zeros(2, 3)) == "a 2×3 Matrix"
+    assert describe((1, 2, 3)) == "a tuple of 3"
+    assert describe({"b": 1, "a": 2}) == "a dict with keys ['a', 'b']"
+    assert describe("F = m a") == "str 'F = m a'"
+    assert describe(1.5) == "float 1.5"
+    assert describe(object()) == "a object"
+    assert describe({Hostile(): 1}) == "a dict with keys ['<Hostile>']"
+
+
+def test_text_of_never_fails():
+    assert text_of(3) == "3"
+    assert text_of(Hostile()) == "<Hostile>"
+
+
+def test_the_state_names_special_angles_and_guesses_the_factor():
+    points = {"theta": np.array([0.3, np.pi / 2, np.pi, -np.pi / 2, 0.0])}
+    assert state_text(points, 0) == ("θ = 0.3", "")
+    assert state_text(points, 1) == ("θ = π/2", " (multiplied by cos θ?)")
+    assert state_text(points, 2, "divided") == ("θ = π", " (divided by sin θ?)")
+    assert state_text(points, 3) == ("θ = −π/2", " (multiplied by cos θ?)")
+    assert state_text(points, 4) == ("θ = 0", " (multiplied by sin θ?)")

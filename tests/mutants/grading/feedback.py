@@ -1,0 +1,20 @@
+"""Planted mistakes for lib/grading/feedback.py (see tests/mutation_check.py).
+
+Each is a way the feedback goes wrong unnoticed: a wrong answer marked right, the wrong factor
+guessed at a special angle, a student's object that breaks the feedback;
+tests/grading/test_feedback.py and tests/grading/test_checks.py must catch each.
+"""
+
+MODULE = "lib/grading/feedback.py"
+TESTS = ["tests/grading/test_feedback.py", "tests/grading/test_checks.py"]
+MUTANTS = [
+    ("a wrong answer's line marked ✓",
+     '        mark = "✓" if self.verdict == "correct" else "✗"',
+     '        mark = "✓" if self.verdict != "undecided" else "✗"'),
+    ("sin θ guessed where cos θ vanishes",
+     '    guess = f" ({how} by cos θ?)" if abs(np.cos(theta)) < 1e-9 else \\',
+     '    guess = f" ({how} by cos θ?)" if abs(np.sin(theta)) < 1e-9 else \\'),
+    ("a student's object whose str fails breaks the feedback",
+     "    except Exception:  # any failure of a foreign __str__",
+     "    except ArithmeticError:  # any failure of a foreign __str__"),
+]
