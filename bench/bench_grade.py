@@ -107,9 +107,10 @@ def _bare_kernel() -> None:
 
 def _kernel_start(isolate: bool) -> float:
     """Start one kernel (in its sandbox, or not) until it answers, then close it."""
-    from lib.grading import isolation, runner
+    from lib.grading import isolation
+    from lib.grading.kernel import Kernel, edition_copy
 
-    kernel = runner._Kernel(runner._edition_copy(ROOT), isolation.Limits(), 300, isolate)
+    kernel = Kernel(edition_copy(ROOT), isolation.Limits(), 300, isolate)
     start = time.perf_counter()
     problem = kernel.start(60)
     elapsed = time.perf_counter() - start
@@ -120,9 +121,9 @@ def _kernel_start(isolate: bool) -> float:
 
 def _bare_sandbox() -> None:
     """The sandbox alone: a cgroup and bubblewrap's namespaces and mounts around /bin/true."""
-    from lib.grading import isolation
+    from lib.grading import cgroups, isolation
 
-    cgroup = isolation.Cgroup(f"lib-grade-bench-{time.monotonic_ns()}", isolation.Limits())
+    cgroup = cgroups.Cgroup(f"lib-grade-bench-{time.monotonic_ns()}", isolation.Limits())
     try:
         subprocess.run(cgroup.enter_command([
             "bwrap", "--unshare-user", "--unshare-pid", "--unshare-ipc", "--unshare-net",

@@ -292,13 +292,13 @@ def grade_all(paths: list[Path], ids: list[str], *, jobs: int, timeout: float,
         if worker is not None:
             worker.close()
 
-    from lib.grading import isolation
+    from lib.grading import cgroups
 
     # the workers' sandboxes are named after this run, so that whatever becomes of a worker
     # (killed at the hard limit, crashed), nothing of them outlives the run
     run = f"{os.getpid()}x{time.monotonic_ns() % 10**6}"
-    previous = os.environ.get(isolation.RUN_VARIABLE)
-    os.environ[isolation.RUN_VARIABLE] = run
+    previous = os.environ.get(cgroups.RUN_VARIABLE)
+    os.environ[cgroups.RUN_VARIABLE] = run
     try:
         threads = [threading.Thread(target=slot, daemon=True)
                    for _ in range(min(jobs, len(paths)))]
@@ -308,11 +308,11 @@ def grade_all(paths: list[Path], ids: list[str], *, jobs: int, timeout: float,
             thread.join()
     finally:
         if previous is None:
-            os.environ.pop(isolation.RUN_VARIABLE, None)
+            os.environ.pop(cgroups.RUN_VARIABLE, None)
         else:
-            os.environ[isolation.RUN_VARIABLE] = previous
+            os.environ[cgroups.RUN_VARIABLE] = previous
         log.close()
-        left = isolation.sweep(isolation.cgroup_prefix(run))
+        left = cgroups.sweep(cgroups.cgroup_prefix(run))
     if left:
         print(f"warning: could not remove the cgroups {left}", file=sys.stderr)
     return records

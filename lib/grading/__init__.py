@@ -22,10 +22,19 @@ Modules:
   ``python -m lib.grading.fingerprints``. Not in the student edition.
 - :mod:`lib.grading.wire`         answers to and from text: ``dumps`` (in the student's kernel)
   and ``loads`` (in the grader), which parses with a whitelist and never evaluates text.
+- :mod:`lib.grading.sympy_text`   the sympy text (srepr) of an answer rebuilt by whitelisted
+  constructors within limits, for ``loads``; the wire's ``LIMITS`` and ``WireError``.
+- :mod:`lib.grading.number_sizes` bounds on the bits of the numbers sympy could make as an
+  answer is rebuilt (a constructor is called only within them).
 - :mod:`lib.grading.runner`       runs one submitted notebook in a fresh, sandboxed kernel with
   time, memory and output limits and takes its answer variables out as text, out of band.
+- :mod:`lib.grading.kernel`       the grader's client of one kernel: the zygote that forks it,
+  its sandbox, the ZeroMQ requests (connected once, never reconnected).
 - :mod:`lib.grading.isolation`    the operating-system sandbox of one kernel: bubblewrap's
-  namespaces and mounts, a cgroup, a seccomp filter; ``unavailable()`` says how to get them.
+  namespaces and mounts, its cgroup and seccomp filter; ``unavailable()`` says how to get them.
+- :mod:`lib.grading.cgroups`      the cgroup capping a sandbox's memory, processes and CPU, and
+  the sweep that removes a grading run's cgroups.
+- :mod:`lib.grading.seccomp`      the sandbox's system-call filter, a hand-assembled BPF program.
 - :mod:`lib.grading.zygote`       imports what kernels need once and forks each kernel into its
   sandbox (joins it, drops every right, installs the filter).
 - :mod:`lib.grading.judge`        parses and grades each answer's text in a forked child of a

@@ -44,6 +44,8 @@ STUDENT_FILES = (
     "lib/grading/timelimit.py",
     "lib/grading/linkage.py",
     "lib/grading/wire.py",
+    "lib/grading/sympy_text.py",
+    "lib/grading/number_sizes.py",
     "book/assignments/fingerprints.json",
     "book/assignments/homework.ipynb",
 )

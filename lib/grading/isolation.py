@@ -16,14 +16,15 @@ notebook:
   repository, no other submission, no grader file; the root is read-only; the only writable
   places are small private tmpfs mounts (``/home/student``, ``/tmp``, ``/dev/shm``,
   ``/run/kernel``) that vanish with the sandbox;
-- **limits**: a cgroup caps all of its memory (anonymous, tmpfs, shared memory, memfd: the
-  kernel charges them all to the cgroup), its processes and threads (``pids.max``) and its CPU
-  (one core); rlimits add address space (a MemoryError before the cgroup's kill), CPU
-  seconds, file size, no core dumps, no real-time priority; the grader enforces the
-  wall-clock limits and kills the sandbox;
-- **system calls**: a seccomp filter (:func:`seccomp_filter`) refuses with EPERM the calls a
-  notebook has no use for and that widen the attack surface of the kernel of the operating
-  system (ptrace, bpf, io_uring, perf events, keyrings, mount, new namespaces, pidfds, ...).
+- **limits**: a cgroup (:mod:`lib.grading.cgroups`) caps all of its memory (anonymous, tmpfs,
+  shared memory, memfd: the kernel charges them all to the cgroup), its processes and threads
+  (``pids.max``) and its CPU (one core); rlimits add address space (a MemoryError before the
+  cgroup's kill), CPU seconds, file size, no core dumps, no real-time priority; the grader
+  enforces the wall-clock limits and kills the sandbox;
+- **system calls**: a seccomp filter (:func:`lib.grading.seccomp.seccomp_filter`) refuses
+  with EPERM the calls a notebook has no use for and that widen the attack surface of the
+  kernel of the operating system (ptrace, bpf, io_uring, perf events, keyrings, mount, new
+  namespaces, pidfds, ...).
   Real-time scheduling is refused by RLIMIT_RTPRIO = 0 instead (libzmq sets its threads'
   ordinary policy with the same calls).
 
@@ -43,21 +44,22 @@ submission started outlives it.
 the grader refuses to grade without it unless told ``--unsafe-no-isolation``
 (:class:`Unisolated`: the same interface, no sandbox).
 
->>> program = seccomp_filter("x86_64")
->>> len(program) % 8, len(program) // 8 > 50      # struct sock_filter: 8 bytes per instruction
-(0, True)
+>>> limits = Limits(memory=2**30)
+>>> limits.processes, limits.address_space is None     # RLIMIT_AS: the memory, by default
+(64, True)
+>>> Limits(cpu_cores=0)
+Traceback (most recent call last):
+  ...
+ValueError: Limits: cpu_cores must be positive, got 0
 """
 
 from __future__ import annotations
 
 import json
 import os
-import platform
 import select
-import shlex
 import shutil
 import signal
-import struct
 import subprocess
 import sys
 import tempfile
@@ -65,8 +67,10 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["Cgroup", "Limits", "Sandbox", "Unisolated", "cgroup_prefix", "seccomp_filter",
-           "sweep", "unavailable"]
+from lib.grading.cgroups import Cgroup, CgroupError
+from lib.grading.seccomp import seccomp_filter
+
+__all__ = ["Limits", "Sandbox", "Unisolated", "unavailable"]
 
 INSIDE_HOME = "/home/student"
 INSIDE_KERNEL = "/run/kernel"  # the kernel's sockets and connection file
@@ -100,312 +104,6 @@ class Limits:
                 raise ValueError(f"Limits: {name} must be a positive whole number, got {value!r}")
         if not self.cpu_cores > 0:
             raise ValueError(f"Limits: cpu_cores must be positive, got {self.cpu_cores!r}")
-
-
-# ----------------------------------------------------------------------------- seccomp
-# Numbers of the refused calls, per architecture (x86_64: asm/unistd_64.h; aarch64 uses the
-# generic table, asm-generic/unistd.h, which has no mknod, iopl, ioperm, modify_ldt).
-_REFUSED_CALLS = {
-    # name: (x86_64, aarch64)
-    "ptrace": (101, 117), "process_vm_readv": (310, 270), "process_vm_writev": (311, 271),
-    "kcmp": (312, 272), "pidfd_open": (434, 434), "pidfd_send_signal": (424, 424),
-    "pidfd_getfd": (438, 438),
-    "bpf": (321, 280), "perf_event_open": (298, 241), "userfaultfd": (323, 282),
-    "io_uring_setup": (425, 425), "io_uring_enter": (426, 426), "io_uring_register": (427, 427),
-    "keyctl": (250, 219), "add_key": (248, 217), "request_key": (249, 218),
-    "mount": (165, 40), "umount2": (166, 39), "pivot_root": (155, 41), "chroot": (161, 51),
-    "move_mount": (429, 429), "open_tree": (428, 428), "fsopen": (430, 430),
-    "fsconfig": (431, 431), "fsmount": (432, 432), "fspick": (433, 433),
-    "mount_setattr": (442, 442), "unshare": (272, 97), "setns": (308, 268),
-    "name_to_handle_at": (303, 264), "open_by_handle_at": (304, 265),
-    "lookup_dcookie": (212, 18), "fanotify_init": (300, 262),
-    "mknod": (133, None), "mknodat": (259, 33),
-    "kexec_load": (246, 104), "kexec_file_load": (320, 294), "reboot": (169, 142),
-    "init_module": (175, 105), "finit_module": (313, 273), "delete_module": (176, 106),
-    "acct": (163, 89), "swapon": (167, 224), "swapoff": (168, 225), "syslog": (103, 116),
-    "quotactl": (179, 60), "quotactl_fd": (443, 443), "vhangup": (153, 58),
-    "settimeofday": (164, 170), "clock_settime": (227, 112), "clock_adjtime": (305, 266),
-    "adjtimex": (159, 171), "nfsservctl": (180, 42),
-    "iopl": (172, None), "ioperm": (173, None), "modify_ldt": (154, None),
-    "uselib": (134, None), "ustat": (136, None), "sysfs": (139, None), "_sysctl": (156, None),
-}
-_ARCHITECTURES = {"x86_64": (0, 0xC000003E), "aarch64": (1, 0xC00000B7)}  # AUDIT_ARCH_*
-_X32_BIT = 0x40000000  # x86_64's x32 ABI: the same calls under other numbers
-_CLONE = (56, 220)  # clone: allowed, unless its flags ask for a new namespace
-_CLONE3 = 435  # clone3 passes its flags in memory a filter cannot read: ENOSYS, and the C
-# library falls back to clone
-_NAMESPACE_FLAGS = 0x7E020000  # CLONE_NEWNS | NEWCGROUP | NEWUTS | NEWIPC | NEWUSER | NEWPID
-# | NEWNET
-
-_LD_ABS_W, _JEQ_K, _JGE_K, _JSET_K, _RET_K = 0x20, 0x15, 0x35, 0x45, 0x06
-_RET_ALLOW, _RET_KILL = 0x7FFF0000, 0x80000000
-_RET_EPERM, _RET_ENOSYS = 0x00050000 | 1, 0x00050000 | 38  # SECCOMP_RET_ERRNO | errno
-
-
-def seccomp_filter(machine: str | None = None) -> bytes:
-    """The classic-BPF program (``struct sock_filter[]``, what ``bwrap --seccomp FD`` and
-    ``prctl(PR_SET_SECCOMP)`` read) that refuses with EPERM :data:`_REFUSED_CALLS`, every call
-    of x86_64's x32 ABI (whose numbers would get around the list) and a ``clone`` that asks
-    for a new namespace; answers ``clone3`` with ENOSYS (the C library then uses ``clone``);
-    and kills a process that makes a call of another architecture. ``machine`` is
-    ``platform.machine()`` by default; ValueError for one this table does not cover."""
-    machine = machine or platform.machine()
-    if machine not in _ARCHITECTURES:
-        raise ValueError(f"seccomp_filter: machine must be one of {sorted(_ARCHITECTURES)}, "
-                         f"got {machine!r}")
-    column, audit_arch = _ARCHITECTURES[machine]
-    numbers = sorted({n[column] for n in _REFUSED_CALLS.values() if n[column] is not None})
-    program: list = [(_LD_ABS_W, 0, 0, 4),  # seccomp_data.arch
-                     (_JEQ_K, 1, 0, audit_arch),
-                     (_RET_K, 0, 0, _RET_KILL),
-                     (_LD_ABS_W, 0, 0, 0)]  # seccomp_data.nr
-    # the jumps to the four exits at the end, filled in once the program's length is known
-    jumps = []
-    if machine == "x86_64":
-        jumps.append((len(program), "deny"))
-        program.append([_JGE_K, 0, 0, _X32_BIT])
-    jumps.append((len(program), "clone"))
-    program.append([_JEQ_K, 0, 0, _CLONE[column]])
-    jumps.append((len(program), "enosys"))
-    program.append([_JEQ_K, 0, 0, _CLONE3])
-    for number in numbers:
-        jumps.append((len(program), "deny"))
-        program.append([_JEQ_K, 0, 0, number])
-    exits = {"allow": len(program)}
-    program.append((_RET_K, 0, 0, _RET_ALLOW))
-    exits["clone"] = len(program)
-    program.append((_LD_ABS_W, 0, 0, 16))  # the low half of seccomp_data.args[0]: the flags
-    program.append((_JSET_K, 1, 0, _NAMESPACE_FLAGS))
-    program.append((_RET_K, 0, 0, _RET_ALLOW))
-    exits["deny"] = len(program)
-    program.append((_RET_K, 0, 0, _RET_EPERM))
-    exits["enosys"] = len(program)
-    program.append((_RET_K, 0, 0, _RET_ENOSYS))
-    for index, target in jumps:
-        program[index][1] = exits[target] - index - 1
-        assert 0 <= program[index][1] < 256
-    return b"".join(struct.pack("=HBBI", *instruction) for instruction in program)
-
-
-def refused_calls(machine: str | None = None) -> dict[str, int]:
-    """The calls :func:`seccomp_filter` refuses on ``machine``, by name."""
-    column, _ = _ARCHITECTURES[machine or platform.machine()]
-    return {name: n[column] for name, n in _REFUSED_CALLS.items() if n[column] is not None}
-
-
-# ----------------------------------------------------------------------------- cgroups
-class CgroupError(RuntimeError):
-    pass
-
-
-def _own_cgroups() -> dict[str, str]:
-    """This process's cgroup path per v1 controller, and under "" the v2 (unified) one."""
-    found = {}
-    try:
-        lines = Path("/proc/self/cgroup").read_text().splitlines()
-    except OSError:
-        return found
-    for line in lines:
-        _, controllers, path = line.split(":", 2)
-        for controller in controllers.split(",") if controllers else [""]:
-            found[controller] = path
-    return found
-
-
-class Cgroup:
-    """A cgroup for one sandbox (v1: a folder per controller; v2: one folder), created under
-    this process's own cgroup (``parent`` names a folder of ours to nest in).
-
-    >>> Cgroup.version() in ("v1", "v2", None)
-    True
-    """
-
-    V1_CONTROLLERS = ("memory", "pids", "cpu")
-    BASE = Path("/sys/fs/cgroup")
-
-    def __init__(self, name: str, limits: Limits):
-        self.name = name
-        self.folders: dict[str, Path] = {}
-        kind = self.version()
-        if kind is None:
-            raise CgroupError("no cgroup hierarchy with the memory and pids controllers is "
-                              "mounted under /sys/fs/cgroup")
-        own = _own_cgroups()
-        try:
-            if kind == "v1":
-                for controller in self.V1_CONTROLLERS:
-                    root = self.BASE / controller
-                    if not (root / "cgroup.procs").exists():
-                        if controller == "cpu":
-                            continue  # the CPU quota is a courtesy, not a boundary
-                        raise CgroupError(f"the {controller} controller is not mounted")
-                    folder = root / own.get(controller, "/").lstrip("/") / name
-                    folder.mkdir(parents=True)
-                    self.folders[controller] = folder
-                memory = self.folders["memory"]
-                (memory / "memory.limit_in_bytes").write_text(str(limits.memory))
-                if (memory / "memory.memsw.limit_in_bytes").exists():  # swap counts too
-                    (memory / "memory.memsw.limit_in_bytes").write_text(str(limits.memory))
-                (self.folders["pids"] / "pids.max").write_text(str(limits.processes))
-                if "cpu" in self.folders:
-                    period = int((self.folders["cpu"] / "cpu.cfs_period_us").read_text())
-                    (self.folders["cpu"] / "cpu.cfs_quota_us").write_text(
-                        str(int(period * limits.cpu_cores)))
-            else:
-                folder = self._v2_parent(own.get("", "/")) / name
-                folder.mkdir(parents=True)
-                self.folders[""] = folder
-                (folder / "memory.max").write_text(str(limits.memory))
-                if (folder / "memory.swap.max").exists():
-                    (folder / "memory.swap.max").write_text("0")
-                (folder / "pids.max").write_text(str(limits.processes))
-                if (folder / "cpu.max").exists():
-                    (folder / "cpu.max").write_text(f"{int(100000 * limits.cpu_cores)} 100000")
-        except OSError as error:
-            self.remove()
-            raise CgroupError(f"cannot create the cgroup {name} ({error}); the grader needs "
-                              "to run as root, or in a cgroup delegated to it") from None
-
-    @classmethod
-    def version(cls) -> str | None:
-        if (cls.BASE / "memory" / "cgroup.procs").exists() \
-                and (cls.BASE / "pids" / "cgroup.procs").exists():
-            return "v1"
-        controllers = cls.BASE / "cgroup.controllers"
-        if controllers.exists() and {"memory", "pids"} <= set(controllers.read_text().split()):
-            return "v2"
-        return None
-
-    def _v2_parent(self, own: str) -> Path:
-        """A v2 folder whose children may have the memory and pids controllers. Processes may
-        not sit in a folder whose controllers are handed to children, so the grader's own
-        folder will not do; a folder beside the tree's root (as root) does."""
-        folder = self.BASE / "lib-grade"
-        folder.mkdir(exist_ok=True)
-        wanted = {"memory", "pids", "cpu"} & set((folder / "cgroup.controllers").read_text()
-                                                   .split())
-        enabled = set((folder / "cgroup.subtree_control").read_text().split())
-        if not wanted <= enabled:
-            (folder / "cgroup.subtree_control").write_text(
-                " ".join(f"+{c}" for c in sorted(wanted - enabled)))
-        return folder
-
-    # -- membership
-    def procs_files(self) -> list[Path]:
-        return [folder / "cgroup.procs" for folder in self.folders.values()]
-
-    def enter_command(self, command: list[str]) -> list[str]:
-        """``command`` prefixed so that it runs inside this cgroup (a shell writes its own pid
-        into every ``cgroup.procs``, then becomes the command): everything it starts is in."""
-        writes = " && ".join(f"echo $$ > {shlex.quote(str(f))}" for f in self.procs_files())
-        return ["/bin/sh", "-c", f'{writes} && exec "$@"', "sh", *command]
-
-    def pids(self) -> list[int]:
-        found = set()
-        for procs in self.procs_files():
-            try:
-                found |= {int(p) for p in procs.read_text().split()}
-            except OSError:
-                pass
-        return sorted(found)
-
-    def memory_events(self) -> dict:
-        """How often the memory limit was hit (``limit_hits``) and processes were killed for
-        it (``oom_kills``), where the hierarchy tells."""
-        events = {"limit_hits": 0, "oom_kills": 0}
-        try:
-            if "memory" in self.folders:
-                folder = self.folders["memory"]
-                events["limit_hits"] = int((folder / "memory.failcnt").read_text())
-                for line in (folder / "memory.oom_control").read_text().splitlines():
-                    key, _, value = line.partition(" ")
-                    if key == "oom_kill":
-                        events["oom_kills"] = int(value)
-            elif "" in self.folders:
-                for line in (self.folders[""] / "memory.events").read_text().splitlines():
-                    key, _, value = line.partition(" ")
-                    if key == "max":
-                        events["limit_hits"] = int(value)
-                    elif key == "oom_kill":
-                        events["oom_kills"] = int(value)
-        except (OSError, ValueError):
-            pass
-        return events
-
-    def kill(self, seconds: float = 5.0) -> list[int]:
-        """SIGKILL everything in the cgroup until it is empty; the pids still there after
-        ``seconds`` (none, unless a process is stuck in the kernel of the operating system)."""
-        if "" in self.folders and (self.folders[""] / "cgroup.kill").exists():
-            try:
-                (self.folders[""] / "cgroup.kill").write_text("1")
-            except OSError:
-                pass
-        deadline = time.monotonic() + seconds
-        while True:
-            pids = self.pids()
-            if not pids or time.monotonic() > deadline:
-                return pids
-            _kill(pids)
-            time.sleep(0.01)
-
-    def remove(self) -> None:
-        for folder in self.folders.values():
-            try:
-                folder.rmdir()
-            except OSError:
-                pass
-        self.folders = {k: f for k, f in self.folders.items() if f.exists()}
-
-
-def _kill(pids) -> None:
-    for pid in pids:
-        try:
-            os.kill(pid, signal.SIGKILL)
-        except OSError:
-            pass  # gone already
-
-
-#: Set by the grader for its workers: the cgroups of one grading run share a prefix, so that
-#: the run can sweep them all at its end (:func:`sweep`), whatever became of a worker.
-RUN_VARIABLE = "LIB_GRADE_RUN"
-
-
-def cgroup_prefix(run: str | None = None) -> str:
-    """``lib-grade-RUN-`` for the run ``run`` (default: :data:`RUN_VARIABLE`, else this
-    process's pid): the start of the names of the run's cgroups."""
-    run = run or os.environ.get(RUN_VARIABLE) or str(os.getpid())
-    return f"lib-grade-{run}-"
-
-
-def run_cgroups(prefix: str) -> list[Path]:
-    """The cgroup folders whose names start with ``prefix``, in every hierarchy."""
-    found = []
-    for base in Cgroup.BASE.iterdir() if Cgroup.BASE.exists() else []:
-        found += [p for p in base.rglob(f"{prefix}*") if p.is_dir()]
-    if (Cgroup.BASE / "lib-grade").exists():
-        found += [p for p in (Cgroup.BASE / "lib-grade").glob(f"{prefix}*") if p.is_dir()]
-    return sorted(set(found))
-
-
-def sweep(prefix: str) -> list[str]:
-    """Kill every process in the cgroups named ``prefix``... and remove them; the folders that
-    could not be removed. The grader calls it when a run ends."""
-    left = []
-    for folder in run_cgroups(prefix):
-        for _ in range(100):
-            try:
-                pids = [int(p) for p in (folder / "cgroup.procs").read_text().split()]
-            except OSError:
-                break
-            if not pids:
-                break
-            _kill(pids)
-            time.sleep(0.01)
-        try:
-            folder.rmdir()
-        except OSError:
-            left.append(str(folder))
-    return left
 
 
 # ----------------------------------------------------------------------------- the sandbox

@@ -21,7 +21,7 @@ cgroup) and becomes the notebook's kernel:
    takes a clean environment, the rlimits (address space, CPU seconds, file size, no core
    dumps, no real-time priority), drops every capability (bounding, permitted, effective,
    inheritable, ambient), sets no-new-privileges, installs the seccomp filter of
-   :func:`lib.grading.isolation.seccomp_filter`, checks in ``/proc/self/status`` that all of
+   :func:`lib.grading.seccomp.seccomp_filter`, checks in ``/proc/self/status`` that all of
    that holds (and exits otherwise), and only then starts the IPython kernel.
 
 The child's reply is ``{"pid": ...}``: the kernel, as the host sees it. Without isolation
@@ -57,6 +57,7 @@ PRELOAD = (
     # what the assignment's cells import
     "IPython.display", "sympy", "numpy", "sympy.physics.mechanics", "lib", "lib.symbols",
     "lib.homework", "lib.book", "lib.book.show", "lib.grading", "lib.grading.wire",
+    "lib.grading.sympy_text", "lib.grading.number_sizes",
     "lib.grading.checks", "lib.grading.answers", "lib.grading.evaluation", "lib.grading.equations",
     "lib.grading.proofs", "lib.grading.forces", "lib.grading.feedback", "lib.grading.timelimit",
 )

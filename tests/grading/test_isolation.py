@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pytest
 
-from lib.grading import isolation, wire
+from lib.grading import cgroups, isolation, wire
 from lib.grading.runner import run_submission
 from tests.conftest import ROOT
 from tests.grading.corpus import probes, submissions
@@ -41,7 +41,7 @@ def _grader_cgroup_processes() -> list[str]:
     for proc in Path("/proc").iterdir():
         if proc.name.isdigit():
             try:
-                if isolation.cgroup_prefix() in (proc / "cgroup").read_text():
+                if cgroups.cgroup_prefix() in (proc / "cgroup").read_text():
                     found.append(proc.name)
             except OSError:
                 pass
@@ -49,7 +49,7 @@ def _grader_cgroup_processes() -> list[str]:
 
 
 def _grader_cgroups() -> list[str]:
-    return [str(p) for p in isolation.run_cgroups(isolation.cgroup_prefix())]
+    return [str(p) for p in cgroups.run_cgroups(cgroups.cgroup_prefix())]
 
 
 class _Listener:
@@ -207,17 +207,6 @@ def test_resource_attacks_end_in_the_sandbox(tmp_path, attack, says):
 
 
 # ----------------------------------------------------------------------------- the parts
-def test_the_seccomp_program_refuses_what_it_lists():
-    program = isolation.seccomp_filter("x86_64")
-    numbers = set(isolation.refused_calls("x86_64").values())
-    instructions = [program[i:i + 8] for i in range(0, len(program), 8)]
-    compared = {int.from_bytes(i[4:], "little") for i in instructions if i[0] == 0x15}
-    assert numbers <= compared  # every refused call is compared against
-    assert 39 not in numbers  # getpid stays allowed
-    with pytest.raises(ValueError, match="machine must be one of"):
-        isolation.seccomp_filter("sparc")
-
-
 def test_limits_name_the_bad_parameter():
     with pytest.raises(ValueError, match="memory must be a positive whole number"):
         isolation.Limits(memory=0)
@@ -231,19 +220,7 @@ def test_unavailable_says_how_to_fix_a_missing_bubblewrap(monkeypatch):
 
 
 def test_unavailable_says_how_to_fix_missing_cgroups(monkeypatch, tmp_path):
-    monkeypatch.setattr(isolation.Cgroup, "BASE", tmp_path)  # no controllers mounted there
+    monkeypatch.setattr(cgroups.Cgroup, "BASE", tmp_path)  # no controllers mounted there
     message = isolation._probe()
     assert "cgroup" in message and "memory and pids" in message
 
-
-def test_a_run_sweeps_its_cgroups(tmp_path):
-    """Whatever became of a worker, the run removes its cgroups and what is in them."""
-    cgroup = isolation.Cgroup(f"{isolation.cgroup_prefix('sweep-test')}1", isolation.Limits())
-    sleeper = subprocess.Popen(cgroup.enter_command(["sleep", "60"]))
-    deadline = time.monotonic() + 5
-    while not cgroup.pids() and time.monotonic() < deadline:
-        time.sleep(0.01)
-    assert cgroup.pids()
-    assert isolation.sweep(isolation.cgroup_prefix("sweep-test")) == []
-    assert sleeper.wait(timeout=5) == -9
-    assert isolation.run_cgroups(isolation.cgroup_prefix("sweep-test")) == []

@@ -31,10 +31,10 @@ def checkers(tmp_path_factory):
     folder = tmp_path_factory.mktemp("checkers")
     (folder / "unaccounted.py").write_text(textwrap.dedent("""\
         # lib.grading.checks, with the wire's size accounting off: a bomb reaches sympy
-        from lib.grading import wire
+        from lib.grading import sympy_text
         from lib.grading.checks import grade, load_fingerprints  # noqa: F401
 
-        wire._check_bits = lambda bits, what: None
+        sympy_text._check_bits = lambda bits, what: None
         """))
     (folder / "hanging.py").write_text(textwrap.dedent("""\
         import time

@@ -53,11 +53,3 @@ def test_a_read_out_entry_is_taken_as_text_or_refused(value, entry):
         assert parsed == entry
     else:
         assert entry in parsed["error"]
-
-
-def test_the_client_never_reconnects():
-    """The kernel's socket folder is the student's: a symbolic link put there, followed through
-    /proc/PID/root, would lead a reconnection to a host socket. The client connects once."""
-    import zmq
-
-    assert runner._context().getsockopt(zmq.RECONNECT_IVL) == -1
