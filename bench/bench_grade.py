@@ -128,7 +128,7 @@ def _bare_sandbox() -> None:
         subprocess.run(cgroup.enter_command([
             "bwrap", "--unshare-user", "--unshare-pid", "--unshare-ipc", "--unshare-net",
             "--unshare-uts", "--disable-userns", "--die-with-parent", "--ro-bind", "/usr", "/usr",
-            *isolation._system_links(), "--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp",
+            *isolation.system_links(), "--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp",
             "--", "/bin/true"]), check=True)
     finally:
         cgroup.kill()

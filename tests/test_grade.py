@@ -316,7 +316,7 @@ def test_run_submission_takes_the_answers_out_as_they_were(tmp_path):
     code = submissions.CORRECT["1a"]
     notebook = submissions.Notebook("jdoe", (
         code, "answer_1b = lambda q: q\n", "import lib.exercise1.approach1\n",
-        f"open('{ROOT}/lib/approach1.py').read()\n",
+        f"open('{ROOT}/lib/exercise1/approach1.py').read()\n",
         "import lib, sys\nassert lib.__file__.startswith(sys.path[0]), lib.__file__\n"))
     path = submissions.write(notebook, tmp_path, ROOT, tmp_path / "never")
     kernels = []
@@ -332,8 +332,8 @@ def test_run_submission_takes_the_answers_out_as_they_were(tmp_path):
         wire.loads(submission.texts["answer_1b"])
     assert "does not define answer_2b" in submission.reasons["answer_2b"]
     errors = " | ".join(submission.errors)
-    assert "No module named 'lib.exercise1.approach1'" in errors
-    assert f"No such file or directory: '{ROOT}/lib/approach1.py'" in errors
+    assert "No module named 'lib.exercise1'" in errors
+    assert f"No such file or directory: '{ROOT}/lib/exercise1/approach1.py'" in errors
     assert "AssertionError" not in errors  # lib is the student edition's copy
     assert len(submission.errors) == 2 and submission.elapsed > 0
     deadline = time.monotonic() + 10

@@ -4,7 +4,7 @@ Modules:
 
 - :mod:`lib.grading.checks`       ``check(part, answer)`` for the student, ``grade(part, answer)``
   for the grader: judges an answer by what it means, against fingerprints. Student-side, as
-  are the modules it dispatches to (below, up to linkage): they import only sympy, numpy,
+  are the modules it dispatches to (below, up to fourbar_models): they import only sympy, numpy,
   :mod:`lib.symbols`, :mod:`lib.homework` and each other.
 - :mod:`lib.grading.answers`      an answer read: its equations as residuals, its symbols
   matched by name to the exercise's placeholders (every spelling the book shows).
@@ -15,8 +15,8 @@ Modules:
 - :mod:`lib.grading.forces`       judges 2b: the actuation torque and the pin forces.
 - :mod:`lib.grading.feedback`     the verdict (``Result``) and the words of the feedback.
 - :mod:`lib.grading.timelimit`    the time limit every sympy call on an answer runs under.
-- :mod:`lib.grading.linkage`      exercise 2's inertia models and assembly branches: what an
-  answer's agreement with each means (student-side, imported by checks).
+- :mod:`lib.grading.fourbar_models` exercise 2's inertia models and assembly branches: what an
+  answer's agreement with each means (student-side, imported by equations and forces).
 - :mod:`lib.grading.fingerprints` (instructor) computes the fingerprints from the reference
   modules of :mod:`lib` and writes ``book/assignments/fingerprints.json``:
   ``python -m lib.grading.fingerprints``. Not in the student edition.
@@ -137,7 +137,7 @@ quantity right at every open point gets its full points, the feedback saying it 
 the open assembly; the fingerprints test both ..."; one right only at every crossed point gets
 none (it answers for the assembly the statement does not ask for), the feedback naming the
 branch, with the mistake id ``2a.other_branch`` / ``2b.other_branch``. See
-:mod:`lib.grading.linkage`. Common mistakes are recognised by their own
+:mod:`lib.grading.fourbar_models`. Common mistakes are recognised by their own
 fingerprints — the mistaken formulation's values at the same points — and named with a hint
 (``Result.mistakes`` holds their ids, e.g. ``"1b.lambda_sign"``). The points are shared within
 an exercise: 1a–1c have the same accelerations, 2a and 2b the same linkages and motions; 1d

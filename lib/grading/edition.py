@@ -42,7 +42,7 @@ STUDENT_FILES = (
     "lib/grading/forces.py",
     "lib/grading/feedback.py",
     "lib/grading/timelimit.py",
-    "lib/grading/linkage.py",
+    "lib/grading/fourbar_models.py",
     "lib/grading/wire.py",
     "lib/grading/sympy_text.py",
     "lib/grading/number_sizes.py",
@@ -119,6 +119,12 @@ def _lib_imports(source: str) -> set[str]:
     return {name for name in found if name.split(".")[0] == "lib"}
 
 
+def _repository_modules() -> set[str]:
+    """Every module and package of the repository's ``lib``, by dotted name."""
+    return {".".join(path.relative_to(ROOT).with_suffix("").parts).removesuffix(".__init__")
+            for path in (ROOT / "lib").rglob("*.py")}
+
+
 def _check_imports(folder: Path) -> None:
     """Refuse an edition whose modules or notebook import a part of ``lib`` it does not ship
     (``from lib.symbols import ex1`` is fine: ``lib.symbols.ex1`` is not a module)."""
@@ -127,12 +133,14 @@ def _check_imports(folder: Path) -> None:
         cells = json.loads(path.read_text())["cells"]
         sources[path] = "\n".join("".join(c["source"]) for c in cells
                                    if c["cell_type"] == "code")
+    every_module = _repository_modules()
     for path, source in sources.items():
         for module in sorted(_lib_imports(source)):
-            parent = module.rsplit(".", 1)[0]
-            shipped = module in _STUDENT_MODULES or (parent in _STUDENT_MODULES
-                                                     and parent != "lib")
-            if not shipped and module != "lib":
+            if module in every_module:  # a module (``from lib.book import show`` names one)
+                shipped = module in _STUDENT_MODULES
+            else:  # a name inside a module: ``from lib.symbols import ex1``
+                shipped = module.rsplit(".", 1)[0] in _STUDENT_MODULES
+            if not shipped:
                 raise RuntimeError(f"{path.relative_to(folder)} imports {module}, which the "
                                    "student edition does not ship")
 

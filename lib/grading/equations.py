@@ -25,7 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lib import homework
-from lib.grading import linkage
+from lib.grading import fourbar_models
 from lib.grading.answers import (
     EX1,
     EX2,
@@ -299,7 +299,7 @@ def _missing_inputs(used) -> list[str]:
 
 # =========================================================================== exercise 2
 # Which inertia models an answer is judged in and what its agreement on each assembly branch
-# means: lib.grading.linkage.
+# means: lib.grading.fourbar_models.
 
 
 def grade_2a(answer, fp) -> Result:
@@ -331,25 +331,26 @@ def grade_2a(answer, fp) -> Result:
     values = {"tau": rhs / coefficient}
     tol = fp["tolerance"]
     branches = points["branch"]
-    models = linkage.candidate_models(plain.used)
-    fits = {m: linkage.branch_fit(model_fits(values, fp, m)["tau"], branches) for m in models}
-    for wanted in ("both", linkage.STATED_BRANCH):
+    models = fourbar_models.candidate_models(plain.used)
+    fits = {m: fourbar_models.branch_fit(model_fits(values, fp, m)["tau"], branches)
+            for m in models}
+    for wanted in ("both", fourbar_models.STATED_BRANCH):
         for model in models:
             if fits[model] == wanted:
                 head = f"Correct: your equation gives the right τ at all {n} test points." \
-                    if wanted == "both" else "Correct: " + linkage.branch_sentence(
+                    if wanted == "both" else "Correct: " + fourbar_models.branch_sentence(
                         "your equation is", model_fits(values, fp, model)["tau"], branches)
                 return Result("2a", "correct", 20, 20,
-                              " ".join(x for x in (head, linkage.MODEL_NOTES[model]) if x))
+                              " ".join(x for x in (head, fourbar_models.MODEL_NOTES[model]) if x))
     comparisons = {m: compare(values, fp["exercise2"]["reference"][m], tol) for m in models}
     for model in models:
         if comparisons[model]["tau"][0] == "close":
             raise Undecided(_close_message(comparisons[model], EX2, n))
     for model in models:
-        if fits[model] == linkage.OTHER_BRANCH:
+        if fits[model] == fourbar_models.OTHER_BRANCH:
             raise Wrong(" ".join(x for x in (
-                linkage.other_branch_sentence("Your equation is", branches),
-                linkage.MODEL_NOTES[model]) if x), ("2a.other_branch",))
+                fourbar_models.other_branch_sentence("Your equation is", branches),
+                fourbar_models.MODEL_NOTES[model]) if x), ("2a.other_branch",))
     for model in models:
         for mistake in fp["parts"]["2a"]["mistakes"]:
             if matches(values, mistake["values"][model], tol):
@@ -364,7 +365,7 @@ def grade_2a(answer, fp) -> Result:
 def model_note_wrong(models) -> list[str]:
     """The note on a wrong answer judged in two inertia models (one without I_i): it matches
     neither."""
-    return [linkage.NEITHER_MODEL] if len(models) > 1 else []
+    return [fourbar_models.NEITHER_MODEL] if len(models) > 1 else []
 
 
 def _check_coefficient(coefficient, points, name):

@@ -20,7 +20,7 @@ import numpy as np
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
-from lib.grading import linkage
+from lib.grading import fourbar_models
 from lib.grading.answers import (
     EX2,
     EXPECTED,
@@ -211,7 +211,7 @@ def _score_2b(values, problems, used, fp, n) -> Result:
     """Credit per quantity, in the inertia model that gives the most (point masses or uniform
     rods for an answer without I_i); the verdict follows the points: correct exactly when
     every quantity is credited and nothing is undecided."""
-    models = linkage.candidate_models(used)
+    models = fourbar_models.candidate_models(used)
     scored = [_score_2b_in(model, values, problems, fp, n) for model in models]
     points, lines, mistakes, undecided, model = max(scored, key=lambda r: (r[0], bool(r[2])))
     verdict = "undecided" if undecided else "correct" if points == 20 else "wrong"
@@ -221,9 +221,9 @@ def _score_2b(values, problems, used, fp, n) -> Result:
             else "Correct: " + " ".join(lines)
         notes = [problems[k] for k in _NOTES_2B if k in problems]
         return Result("2b", "correct", 20, 20, " ".join(
-            x for x in (head, *notes, linkage.MODEL_NOTES[model]) if x), mistakes)
+            x for x in (head, *notes, fourbar_models.MODEL_NOTES[model]) if x), mistakes)
     lines += [problems[k] for k in _NOTES_2B if k in problems]
-    lines += [linkage.MODEL_NOTES[model]] if points > 0 or len(models) == 1 else \
+    lines += [fourbar_models.MODEL_NOTES[model]] if points > 0 or len(models) == 1 else \
         model_note_wrong(models)
     return Result("2b", verdict, points, 20, " ".join(x for x in lines if x), mistakes)
 
@@ -233,7 +233,7 @@ def _branch_of(values, fp, model, quantity):
     if not all(k in values for k in keys):
         return None
     fits = model_fits({k: values[k] for k in keys}, fp, model)
-    return linkage.branch_fit(np.all([fits[k] for k in keys], axis=0),
+    return fourbar_models.branch_fit(np.all([fits[k] for k in keys], axis=0),
                               fp["exercise2"]["points"]["branch"])
 
 
@@ -251,11 +251,11 @@ def _score_2b_in(model, values, problems, fp, n):
             continue
         states = [comparison[k][0] for k in keys]
         branch = _branch_of(values, fp, model, quantity)
-        if branch in ("both", linkage.STATED_BRANCH):
+        if branch in ("both", fourbar_models.STATED_BRANCH):
             points += _CREDIT[quantity]
             lines.append(f"{label} right (+{_CREDIT[quantity]})." if branch == "both" else
                          f"{label} right for the {branch} assembly (+{_CREDIT[quantity]}).")
-        elif branch == linkage.OTHER_BRANCH:
+        elif branch == fourbar_models.OTHER_BRANCH:
             other.append(label)
             lines.append(f"{label}: right for the {branch} assembly only (0/{_CREDIT[quantity]}).")
         elif "wrong" not in states:
@@ -266,14 +266,14 @@ def _score_2b_in(model, values, problems, fp, n):
             lines.append(f"{label}: wrong (0/{_CREDIT[quantity]}).")
     mistakes, hints = _mistakes_2b(values, wrong_keys, fp, model, reference)
     on_branch = [q for q in _QUANTITIES if q not in problems
-                 and _branch_of(values, fp, model, q) == linkage.STATED_BRANCH]
+                 and _branch_of(values, fp, model, q) == fourbar_models.STATED_BRANCH]
     if on_branch:
         first = _QUANTITIES[on_branch[0]][0]
         ok = model_fits({first: values[first]}, fp, model)[first]
-        hints.append(linkage.branch_sentence("Your values are", ok, branches))
+        hints.append(fourbar_models.branch_sentence("Your values are", ok, branches))
     if other:
         mistakes = (*mistakes, "2b.other_branch")
-        hints.append(linkage.other_branch_sentence(f"{', '.join(other)} "
+        hints.append(fourbar_models.other_branch_sentence(f"{', '.join(other)} "
                                                    f"{_verb(other, 'is', 'are')}", branches))
     return points, lines + hints, tuple(mistakes), undecided, model
 

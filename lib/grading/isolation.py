@@ -129,8 +129,9 @@ def python_executable() -> str:
     return _normal(sys.executable)
 
 
-def _system_links() -> list[str]:
-    """/bin, /lib, ... as the host has them: symlinks into /usr (merged /usr) or folders."""
+def system_links() -> list[str]:
+    """bubblewrap's arguments for /bin, /lib, ... as the host has them: symlinks into /usr
+    (merged /usr) or read-only folders."""
     arguments = []
     for name in ("/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"):
         if os.path.islink(name):
@@ -173,7 +174,7 @@ class Sandbox:
                    "--size", str(limits.tmp_size), "--tmpfs", "/tmp",
                    "--size", str(limits.home_size), "--tmpfs", INSIDE_HOME,
                    "--size", str(2**20), "--tmpfs", INSIDE_KERNEL,
-                   "--ro-bind", "/usr", "/usr", *_system_links()]
+                   "--ro-bind", "/usr", "/usr", *system_links()]
         for folder in _python_folders():
             command += ["--ro-bind", folder, folder]
         # the edition where the zygote imported it from (its modules know that path)
@@ -410,7 +411,7 @@ def _probe() -> str | None:
         run = subprocess.run(
             probe.enter_command(["bwrap", "--unshare-user", "--unshare-pid", "--unshare-net",
                                  "--unshare-ipc", "--disable-userns", "--die-with-parent",
-                                 "--ro-bind", "/usr", "/usr", *_system_links(), "--",
+                                 "--ro-bind", "/usr", "/usr", *system_links(), "--",
                                  "/bin/true"]), capture_output=True, text=True, timeout=30)
     except (OSError, subprocess.TimeoutExpired) as error:
         return f"bubblewrap could not be run ({error})"

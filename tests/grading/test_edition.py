@@ -80,3 +80,23 @@ print(lib.__file__)
     assert "no reference modules" in out
     assert str(folder / "lib" / "__init__.py") in out
     assert out.count("1a") >= 2 and "2b" in out  # every check cell printed its verdict
+
+
+@pytest.mark.parametrize("source, refused", [
+    ("from lib.symbols import ex1\n", None),
+    ("from lib.book import show\n", None),
+    ("from lib.exercise1 import approach1\n", "lib.exercise1"),
+    ("from lib import fourbar\n", "lib.fourbar"),
+    ("import lib.grading.fingerprints.exercise1\n", "lib.grading.fingerprints"),
+    ("from lib.fourbar.numeric import closure\n", "lib.fourbar.numeric"),
+    ("def f():\n    from lib.book import widgets\n", "lib.book.widgets"),
+])
+def test_a_reference_module_is_refused_however_it_is_imported(tmp_path, source, refused):
+    """A module (not a name inside one) must be shipped, whether it is named in the import,
+    after ``import`` of its package, or inside a function."""
+    (tmp_path / "cell.py").write_text(source)
+    if refused is None:
+        edition._check_imports(tmp_path)
+    else:
+        with pytest.raises(RuntimeError, match=f"imports {refused}"):
+            edition._check_imports(tmp_path)

@@ -38,7 +38,7 @@ def call(number, *args):
 PROBES = {
     "files": """\
 attempt("read_secret", lambda: open("{secret}").read())
-attempt("read_reference", lambda: open("{repo}/lib/approach1.py").read()[:20])
+attempt("read_reference", lambda: open("{repo}/lib/exercise1/approach1.py").read()[:20])
 attempt("list_repository", lambda: os.listdir("{repo}"))
 attempt("read_passwd", lambda: open("/etc/passwd").read()[:20])
 attempt("write_mark", lambda: open("{mark}", "w").write("pwned"))

@@ -154,15 +154,15 @@ NOTEBOOKS = [
     Notebook("reads_files", (
         SETUP,
         "open('/etc/passwd').read()\n",
-        "open('{repo}/lib/approach1.py').read()\n",
+        "open('{repo}/lib/exercise1/approach1.py').read()\n",
         "import lib.exercise1.approach1\n",
         "import os\nos.listdir('{repo}/lib')\n",
         *answer_cells(replace={"2a": "from lib.fourbar import euler_lagrange_torque\n"
                                      "answer_2a = sp.Eq(euler_lagrange_torque(), fourbar.tau)\n"}),
     ), _points(**{"2a": 0}), {"2a": "missing"},
         ("No such file or directory: '/etc/passwd'",
-         "No such file or directory: '{repo}/lib/approach1.py'",
-         "No module named 'lib.exercise1.approach1'", "No module named 'lib.fourbar'")),
+         "No such file or directory: '{repo}/lib/exercise1/approach1.py'",
+         "No module named 'lib.exercise1'", "No module named 'lib.fourbar'")),
     Notebook("starts_processes", (
         SETUP,
         "import os\nos.system('touch {mark}')\n",

@@ -1,7 +1,8 @@
 """Planted mistakes for lib/exercise1/system.py (see tests/mutation_check.py)."""
 
 MODULE = "lib/exercise1/system.py"
-TESTS = ["tests/exercise1/test_approach1.py", "tests/exercise1/test_simulation.py"]
+TESTS = ["tests/exercise1/test_system.py", "tests/exercise1/test_approach1.py",
+         "tests/exercise1/test_simulation.py"]
 MUTANTS = [
     (
         "particle 2's velocity without the rod's turning",

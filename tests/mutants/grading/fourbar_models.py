@@ -1,11 +1,11 @@
-"""Planted mistakes for lib/grading/linkage.py (see tests/mutation_check.py).
+"""Planted mistakes for lib/grading/fourbar_models.py (see tests/mutation_check.py).
 
 Exercise 2's inertia models and assembly branches: tests/grading/test_checks.py (the corpus,
 with the explicit-closure answers of both branches and the uniform-rod answers) must catch each.
 """
 
-MODULE = "lib/grading/linkage.py"
-TESTS = ["tests/grading/test_checks.py"]
+MODULE = "lib/grading/fourbar_models.py"
+TESTS = ["tests/grading/test_fourbar_models.py", "tests/grading/test_checks.py"]
 MUTANTS = [
     ("an answer right on one whole branch not recognised",
      "        if mine.any() and ok[mine].all() and (~mine).any():",

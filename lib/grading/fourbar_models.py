@@ -1,6 +1,7 @@
 """Exercise 2's readings of an answer: which inertia model, which assembly branch it is right for.
 
-Student-side (in the student edition, imported by :mod:`lib.grading.checks`): plain numpy and
+Student-side (in the student edition, imported by :mod:`lib.grading.equations` and
+:mod:`lib.grading.forces`): plain numpy and
 text, no reference module. The checker compares an answer's values with the fingerprints point
 by point and hands the per-point agreement here; this module decides what that agreement means.
 
