@@ -25,16 +25,10 @@ from lib import fourbar
 from lib.grading import checks, evaluation, fingerprints
 from lib.symbols import ex1, t
 from tests.exercise1 import reference as ref1
-from tests.grading.corpus.answers import CORPUS
+from tests.grading.corpus.answers import CASES, CORPUS, answer_of
 
 FINGERPRINTS = checks.load_fingerprints()
-CASES = {f"{c.part}: {c.name}": c for c in CORPUS}
 
-
-def answer_of(case):
-    namespace = {}
-    exec(case.code, namespace)  # the corpus is our own code, as a student would type it
-    return namespace[f"answer_{case.part}"]
 
 
 # =========================================================================== the corpus

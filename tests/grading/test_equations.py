@@ -7,21 +7,14 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from lib.grading import checks, equations, linkage
+from lib.grading import checks, equations, fourbar_models
 from lib.grading.equations import grade_2a, grade_motion, model_note_wrong, q2_ddot
 from lib.grading.feedback import Wrong
 from lib.symbols import ex1, t
-from tests.grading.corpus.answers import CORPUS
+from tests.grading.corpus.answers import answer_of
 
 FINGERPRINTS = checks.load_fingerprints()
-CASES = {f"{c.part}: {c.name}": c for c in CORPUS}
 
-
-def answer_of(label, part=None):
-    case = CASES[label]
-    namespace = {}
-    exec(case.code, namespace)  # the corpus is our own code, as a student would type it
-    return namespace[f"answer_{part or case.part}"]
 
 
 def test_q2_ddot_is_the_second_derivative_of_the_coordinate_map():
@@ -130,5 +123,5 @@ def test_2a_refuses_pin_forces_and_an_equation_without_tau():
 
 
 def test_the_model_note_of_a_wrong_answer_without_inertias():
-    assert model_note_wrong(("point_mass", "uniform_rod")) == [linkage.NEITHER_MODEL]
+    assert model_note_wrong(("point_mass", "uniform_rod")) == [fourbar_models.NEITHER_MODEL]
     assert model_note_wrong(("rigid",)) == []

@@ -10,17 +10,10 @@ import sympy as sp
 from lib.grading import checks, forces
 from lib.grading.feedback import Wrong
 from lib.symbols import fourbar
-from tests.grading.corpus.answers import CORPUS
+from tests.grading.corpus.answers import answer_of
 
 FINGERPRINTS = checks.load_fingerprints()
-CASES = {f"{c.part}: {c.name}": c for c in CORPUS}
 
-
-def answer_of(label):
-    case = CASES[label]
-    namespace = {}
-    exec(case.code, namespace)  # the corpus is our own code, as a student would type it
-    return namespace[f"answer_{case.part}"]
 
 
 def solved():

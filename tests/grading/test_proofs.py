@@ -13,17 +13,10 @@ from lib.grading import checks, proofs
 from lib.grading.answers import EX1
 from lib.grading.feedback import Wrong
 from lib.grading.timelimit import TimeLimit, time_limit
-from tests.grading.corpus.answers import CORPUS
+from tests.grading.corpus.answers import answer_of
 
 FINGERPRINTS = checks.load_fingerprints()
-CASES = {f"{c.part}: {c.name}": c for c in CORPUS}
 
-
-def answer_of(label):
-    case = CASES[label]
-    namespace = {}
-    exec(case.code, namespace)  # the corpus is our own code, as a student would type it
-    return namespace[f"answer_{case.part}"]
 
 
 def test_the_identity_confirmation_is_exact():

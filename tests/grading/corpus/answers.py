@@ -889,3 +889,15 @@ answer_2b = [e.subs(fourbar.F_Ox, sp.Symbol("F_ox")) for e in equations]
     Case("2b", "None", "answer_2b = None\n", W, 0),
     Case("2b", "a number", "answer_2b = 3.14\n", W, 0),
 ]
+
+#: The corpus by label, "part: name".
+CASES = {f"{c.part}: {c.name}": c for c in CORPUS}
+
+
+def answer_of(case: Case | str, part: str | None = None):
+    """The answer variable a case's code defines (``answer_<part>``, the case's own part by
+    default); ``case`` is a :class:`Case` or its label in :data:`CASES`."""
+    case = CASES[case] if isinstance(case, str) else case
+    namespace = {}
+    exec(case.code, namespace)  # the corpus is our own code, as a student would type it
+    return namespace[f"answer_{part or case.part}"]
