@@ -10,6 +10,7 @@ found): a rule that cannot fail is not a test.
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -210,8 +211,27 @@ def readme_table_disagrees(root: Path) -> list[str]:
     return bad
 
 
+def package_lists_disagree(root: Path) -> list[str]:
+    """Each package's __init__.py docstring lists its modules (``:mod:`lib.grading.judge```):
+    every module of the package, and no module that is not there."""
+    bad = []
+    found = modules(root)
+    for package, path in found.items():
+        if path.name != "__init__.py" or package == "lib":
+            continue
+        doc = ast.get_docstring(ast.parse(path.read_text())) or ""
+        members = {name for name in found
+                   if name.rpartition(".")[0] == package and not name.endswith("__main__")}
+        named = set(re.findall(r":mod:`(" + re.escape(package) + r"\.\w+)`", doc))
+        bad += [f"{path.relative_to(root)} does not list {m}" for m in sorted(members - named)]
+        bad += [f"{path.relative_to(root)} lists {m}, which is not there"
+                for m in sorted(named - set(found))]
+    return bad
+
+
 RULES = [physics_imports_presentation, private_imports, long_modules, untested_modules,
-         stray_tests, misplaced_mutants, left_at_old_paths, readme_table_disagrees]
+         stray_tests, misplaced_mutants, left_at_old_paths, readme_table_disagrees,
+         package_lists_disagree]
 
 
 @pytest.mark.parametrize("rule", RULES, ids=lambda rule: rule.__name__)
@@ -235,10 +255,11 @@ def _tree(tmp_path: Path, files: dict[str, str]) -> Path:
 CLEAN = {
     "lib/__init__.py": "",
     "lib/planar.py": "def twist():\n    return 1\n\n\ndef _hidden():\n    return 2\n",
-    "lib/fourbar/__init__.py": "from lib.fourbar.kinematics import closure\n",
+    "lib/fourbar/__init__.py": '"""- :mod:`lib.fourbar.kinematics`"""\n'
+                               "from lib.fourbar.kinematics import closure\n",
     "lib/fourbar/kinematics.py": "from lib import planar\n\n\ndef closure():\n"
                                  "    return planar.twist()\n",
-    "lib/book/__init__.py": "",
+    "lib/book/__init__.py": '"""- :mod:`lib.book.plots`"""\n',
     "lib/book/plots.py": "from lib import fourbar\n",
     "tests/test_planar.py": "", "tests/fourbar/test_kinematics.py": "",
     "tests/book/test_plots.py": "",
@@ -291,6 +312,11 @@ def test_a_clean_tree_keeps_every_rule(tmp_path):
                  id="old-path"),
     pytest.param(readme_table_disagrees, {"lib/fourbar/lagrange.py": ""},
                  "does not list lib/fourbar/lagrange.py", id="module-missing-from-readme"),
+    pytest.param(package_lists_disagree, {"lib/book/figures.py": ""},
+                 "does not list lib.book.figures", id="package-list-misses-a-module"),
+    pytest.param(package_lists_disagree,
+                 {"lib/book/__init__.py": '"""- :mod:`lib.book.plots` - :mod:`lib.book.gone`"""'},
+                 "lists lib.book.gone", id="package-list-names-a-gone-module"),
     pytest.param(readme_table_disagrees, {"tests/book/test_plots.py": None},
                  "names tests/book/test_plots.py", id="readme-names-a-missing-file"),
 ])
