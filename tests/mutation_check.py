@@ -67,6 +67,10 @@ def run(paths: list[Path]) -> int:
                 survivors += len(spec.MUTANTS)
                 continue
             path = copy / module
+            if _pytest(copy, tests).returncode != 0:  # then no failure would say anything
+                print(f"?? {mutants_file.name}: {' '.join(tests)} fail without any mutant")
+                survivors += len(spec.MUTANTS)
+                continue
             original = path.read_text()
             for description, old, new in spec.MUTANTS:
                 if original.count(old) != 1:
@@ -74,21 +78,20 @@ def run(paths: list[Path]) -> int:
                     survivors += 1
                     continue
                 path.write_text(original.replace(old, new))
-                result = subprocess.run(
-                    [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:nbval",
-                     "-o", "addopts=", *tests],
-                    cwd=copy, capture_output=True, text=True, env=_env(copy),
-                )
-                # 1: a test failed. 2-5 (interrupted, internal error, usage, no tests) mean the
-                # tests did not run as they should, which is not a catch — unless collection
-                # failed because the planted text broke the module's import, also a catch.
-                caught = result.returncode == 1 or (
-                    result.returncode == 2 and "error" in result.stdout.lower())
+                # the tests passed on the unmutated copy, so any failure now is the mutant's
+                caught = _pytest(copy, tests).returncode != 0
                 survivors += not caught
                 print(f"{'caught  ' if caught else 'SURVIVED'} {module}: {description}")
             path.write_text(original)
     print(f"{survivors} mutant(s) survived")
     return survivors
+
+
+def _pytest(copy: Path, tests) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:nbval", "-o", "addopts=", *tests],
+        cwd=copy, capture_output=True, text=True, env=_env(copy),
+    )
 
 
 def _env(copy: Path) -> dict:

@@ -61,7 +61,7 @@ def test_build_has_no_warnings(built):
 def test_every_toc_page_is_built(built):
     html, _ = built
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
-    from test_notebooks import toc_entries
+    from tests.test_notebooks import toc_entries
 
     for entry in toc_entries(toc):
         assert (html / f"{Path(entry).with_suffix('')}.html").is_file(), entry

@@ -62,3 +62,17 @@ def test_every_mistake_is_told_from_the_right_answer(points, part):
         apart = max(np.max(np.abs(mistake["values"][k] - right[k]) / (1 + np.abs(right[k])))
                     for k in fp.ACCELERATIONS)
         assert apart > 1e-3, mistake["id"]
+
+
+@pytest.mark.parametrize("part", ["1a", "1c"])
+def test_a_generalized_mistake_moves_particle_2_with_its_own_rod(points, part):
+    """Approach 1's and Newton–Euler's mistakes give (ẍ1, ÿ1, θ̈); particle 2's accelerations
+    follow from them by the second derivative of q2 = q1 + h (cos θ, sin θ)."""
+    P = points
+    h, c, s, w = P["h"], np.cos(P["theta"]), np.sin(P["theta"]), P["theta_dot"]
+    for mistake in fp.exercise1_mistakes(part, P):
+        v = mistake["values"]
+        np.testing.assert_allclose(v["x2_ddot"], v["x1_ddot"] - h * s * v["theta_ddot"]
+                                   - h * c * w**2, rtol=1e-12, atol=1e-12, err_msg=mistake["id"])
+        np.testing.assert_allclose(v["y2_ddot"], v["y1_ddot"] + h * c * v["theta_ddot"]
+                                   - h * s * w**2, rtol=1e-12, atol=1e-12, err_msg=mistake["id"])

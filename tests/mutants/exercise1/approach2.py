@@ -5,8 +5,8 @@ TESTS = ["tests/exercise1/test_approach2.py"]
 MUTANTS = [
     (
         "L̄ = L − λc: the multiplier term with the opposite sign (λ > 0 would be tension)",
-        "exercise1.potential_energy() + ex1.lam * constraint()",
-        "exercise1.potential_energy() - ex1.lam * constraint()",
+        "system.potential_energy() + ex1.lam * constraint()",
+        "system.potential_energy() - ex1.lam * constraint()",
     ),
     (
         "the rod force without its factor 2: λ(q1 − q2)",

@@ -15,7 +15,7 @@ MUTANTS = [
     ),
     (
         "energy without the potential",
-        "return exercise1.lambdify_plain([to_plain(T + V, ex1.generalized)])",
-        "return exercise1.lambdify_plain([to_plain(T, ex1.generalized)])",
+        "return system.lambdify_plain([to_plain(T + V, ex1.generalized)])",
+        "return system.lambdify_plain([to_plain(T, ex1.generalized)])",
     ),
 ]

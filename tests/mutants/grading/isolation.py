@@ -7,7 +7,7 @@ MUTANTS = [
     ("the host's network", '"--unshare-ipc", "--unshare-net",', '"--unshare-ipc",'),
     ("the host's processes", '["bwrap", "--unshare-user", "--unshare-pid", "--unshare-ipc"',
      '["bwrap", "--unshare-user", "--unshare-ipc"'),
-    ("the host's files", '"--ro-bind", "/usr", "/usr", *_system_links()]',
+    ("the host's files", '"--ro-bind", "/usr", "/usr", *system_links()]',
      '"--ro-bind", "/", "/"]'),
     ("an unsized tmpfs", '"--size", str(limits.home_size), "--tmpfs", INSIDE_HOME,',
      '"--tmpfs", INSIDE_HOME,'),
