@@ -14,8 +14,10 @@ from lib.grading import wire
 from lib.grading.judge import Judge
 from tests.grading.corpus import submissions
 
-BOMB = json.dumps({"sympy": f"Pow(Pow(Mul(Integer({2**1000}), Symbol('x')), Integer(1000)), "
-                            "Integer(1000))"})
+# (2^1000 x)^(1000·1000·3): 2^(3·10^9), a 375 MB integer that takes sympy about 10 s to make
+# here — far past the 4 s limit below, so the limit (not chance) decides, even on a loaded machine
+BOMB = json.dumps({"sympy": f"Pow(Pow(Pow(Mul(Integer({2**1000}), Symbol('x')), Integer(1000)), "
+                            "Integer(1000)), Integer(3))"})
 
 
 def _text(part: str) -> str:
@@ -101,7 +103,7 @@ def test_a_bomb_past_the_wire_is_stopped_and_costs_no_other_part(checkers):
     """With the wire's accounting planted off, the bomb reaches sympy: the judge's limits stop
     it, it is undecided with the limit named, and the same submission's other parts are graded
     right, by the same judge."""
-    with Judge(seconds=4, memory_mb=800, checker="unaccounted", path=[checkers]) as judge:
+    with Judge(seconds=4, memory_mb=1500, checker="unaccounted", path=[checkers]) as judge:
         assert judge.grade("1a", _text("1a"))["verdict"] == "correct"
         start = time.monotonic()
         record = judge.grade("1b", BOMB)
