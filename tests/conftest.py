@@ -1,5 +1,7 @@
 """Shared test helpers."""
 
+import os
+import shutil
 from pathlib import Path
 
 import pytest
@@ -7,6 +9,35 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 ARTIFACTS = ROOT / "tests" / "artifacts"  # screenshots and build logs, kept for inspection
 MUTANTS = ROOT / "tests" / "mutants"
+
+
+BROWSER_FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+
+
+def _chromium() -> str | None:
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        if path := shutil.which(name):
+            return path
+    return None
+
+
+@pytest.fixture(scope="module")  # module: a sync playwright must not outlive its tests
+def browser():
+    """Headless Chromium (Debian's `chromium`; .ci/run installs it) driven by playwright;
+    skipped with the fix when there is none, unless BOOK_REQUIRE_BROWSER is set."""
+    executable = _chromium()
+    if executable is None:
+        if os.environ.get("BOOK_REQUIRE_BROWSER"):
+            pytest.fail("BOOK_REQUIRE_BROWSER is set but no chromium is on PATH")
+        pytest.skip("no Chromium on PATH: install Debian's `chromium` package "
+                    "(`apt-get install chromium`, as .ci/run does) to run the browser tests")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=executable, args=BROWSER_FLAGS)
+        yield browser
+        browser.close()
 
 
 @pytest.fixture(scope="session")

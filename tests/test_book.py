@@ -6,7 +6,6 @@ executed; any notebook error or Sphinx warning fails it (-W -n --keep-going).
 
 import functools
 import http.server
-import os
 import re
 import shutil
 import subprocess
@@ -178,33 +177,6 @@ def test_the_assignment_page_lists_the_answer_variables_and_runs_its_checks(buil
 # --- In a real browser -------------------------------------------------------------------------
 # Headless Chromium (Debian's `chromium`; .ci/run installs it) driven by playwright, on the
 # built book served from 127.0.0.1 with every other request refused: what a reader sees offline.
-
-BROWSER_FLAGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
-
-
-def _chromium() -> str | None:
-    for name in ("chromium", "chromium-browser", "google-chrome"):
-        if path := shutil.which(name):
-            return path
-    return None
-
-
-@pytest.fixture(scope="module")
-def browser():
-    executable = _chromium()
-    if executable is None:
-        if os.environ.get("BOOK_REQUIRE_BROWSER"):
-            pytest.fail("BOOK_REQUIRE_BROWSER is set but no chromium is on PATH")
-        pytest.skip("no Chromium on PATH: install Debian's `chromium` package "
-                    "(`apt-get install chromium`, as .ci/run does) to run the browser tests")
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as playwright:
-        browser = playwright.chromium.launch(executable_path=executable, args=BROWSER_FLAGS)
-        yield browser
-        browser.close()
-
 
 @pytest.fixture(scope="module")
 def served(built):

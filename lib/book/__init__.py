@@ -10,5 +10,7 @@
   animation (``FuncAnimation`` → ``to_jshtml``)
 - :mod:`lib.book.widgets`           the live explorers of both exercises (ipywidgets)
 - :mod:`lib.book.show`              typeset sympy output and ✓ checks in a notebook
+- :mod:`lib.book.javascript`        the physics in JavaScript for the static page, printed from
+  lib's sympy results (never typed by hand)
 - :mod:`lib.book.sphinx_extension`  the HTML book's Sphinx extension (``_config.yml``)
 """

@@ -151,9 +151,20 @@ def forcing() -> sp.ImmutableMatrix:
 
 
 @cache
-def _compiled():
+def numeric_accelerations() -> tuple:
+    """(ẍ1, ÿ1, θ̈) solved from M(q) q̈ = Q − c − g, in the plain variables of
+    :data:`lib.exercise1.system.PLAIN_ARGUMENTS`: what :func:`accelerations` evaluates
+    (lambdified once, :func:`acceleration_function`) and what the book's browser code is
+    printed from (:mod:`lib.book.javascript`). Cached."""
     accelerations_ = mass_matrix().LUsolve(forcing()).applyfunc(sp.cancel)
-    return system.lambdify_plain(to_plain(accelerations_, COORDINATES))
+    return tuple(to_plain(accelerations_, COORDINATES))
+
+
+@cache
+def acceleration_function():
+    """:func:`numeric_accelerations` lambdified once (cached): ``f(*PLAIN_ARGUMENTS)``. It
+    checks nothing; :func:`accelerations` checks the inputs and names the results."""
+    return system.lambdify_plain(numeric_accelerations())
 
 
 def accelerations(params, state, forces) -> dict:
@@ -169,4 +180,4 @@ def accelerations(params, state, forces) -> dict:
     {'x1_ddot': 0.0, 'y1_ddot': -9.81, 'theta_ddot': 0.0}
     """
     arguments = system.numeric_inputs(params, state, forces)
-    return system.evaluate(_compiled(), arguments, ("x1_ddot", "y1_ddot", "theta_ddot"))
+    return system.evaluate(acceleration_function(), arguments, ("x1_ddot", "y1_ddot", "theta_ddot"))

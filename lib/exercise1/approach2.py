@@ -296,7 +296,12 @@ _NAMES = ("x1_ddot", "y1_ddot", "theta_ddot", "x2_ddot", "y2_ddot", "lam")
 
 
 @cache
-def _compiled():
+def numeric_accelerations() -> tuple:
+    """(ẍ1, ÿ1, θ̈, ẍ2, ÿ2), λ and the rod's force on particle 1 (x, y)
+    solved from the four Cartesian equations and c̈ = 0, in the plain variables of
+    :data:`lib.exercise1.system.PLAIN_ARGUMENTS`: what :func:`accelerations` evaluates
+    (lambdified once, :func:`acceleration_function`) and what the book's browser code is
+    printed from (:mod:`lib.book.javascript`). Cached."""
     # the four Euler–Lagrange equations and c̈ = 0, linear in (q̈1, q̈2, λ)
     unknowns = [*_q_ddot, ex1.lam]
     equations = [eq.lhs - eq.rhs for eq in (*equations_of_motion(), constraint_acceleration())]
@@ -307,7 +312,14 @@ def _compiled():
     theta_ddot = _by_coordinate_map(angular_acceleration().subs(values))
     rod = [_by_coordinate_map(f.subs(values)) for f in rod_force()[0]]
     expressions = [*solution[:2], theta_ddot, *solution[2:], *rod]
-    return system.lambdify_plain(to_plain(sp.Matrix(expressions), ex1.generalized))
+    return tuple(to_plain(sp.Matrix(expressions), ex1.generalized))
+
+
+@cache
+def acceleration_function():
+    """:func:`numeric_accelerations` lambdified once (cached): ``f(*PLAIN_ARGUMENTS)``. It
+    checks nothing; :func:`accelerations` checks the inputs and names the results."""
+    return system.lambdify_plain(numeric_accelerations())
 
 
 def accelerations(params, state, forces) -> dict:
@@ -329,7 +341,7 @@ def accelerations(params, state, forces) -> dict:
     (-9.81, -9.81, True)
     """
     arguments = system.numeric_inputs(params, state, forces)
-    values = system.evaluate(_compiled(), arguments, (*_NAMES, "rod_x", "rod_y"))
+    values = system.evaluate(acceleration_function(), arguments, (*_NAMES, "rod_x", "rod_y"))
     values["rod_force_on_1"] = (values.pop("rod_x"), values.pop("rod_y"))
     return values
 

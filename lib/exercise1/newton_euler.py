@@ -284,13 +284,24 @@ def equations_in_generalized_accelerations() -> tuple[sp.Eq, ...]:
 
 
 @cache
-def _compiled():
+def numeric_accelerations() -> tuple:
+    """(ẍ1, ÿ1, θ̈) from M V̇ = F − Ṁ V solved for the twist's rate, in the plain variables of
+    :data:`lib.exercise1.system.PLAIN_ARGUMENTS`: what :func:`accelerations` evaluates
+    (lambdified once, :func:`acceleration_function`) and what the book's browser code is
+    printed from (:mod:`lib.book.javascript`). Cached."""
     A, b = sp.linear_eq_to_matrix([eq.lhs - eq.rhs for eq in equations_of_motion()],
                                   list(TWIST_RATE))
     V_dot = A.LUsolve(b)  # M V̇ = F − Ṁ V
     q1_ddot = _q1_ddot_from(V_dot, _q1, _q1_dot, _theta_dot)
     q_ddot = sp.Matrix([*q1_ddot, V_dot[2]]).applyfunc(sp.cancel)
-    return system.lambdify_plain(to_plain(q_ddot, COORDINATES))
+    return tuple(to_plain(q_ddot, COORDINATES))
+
+
+@cache
+def acceleration_function():
+    """:func:`numeric_accelerations` lambdified once (cached): ``f(*PLAIN_ARGUMENTS)``. It
+    checks nothing; :func:`accelerations` checks the inputs and names the results."""
+    return system.lambdify_plain(numeric_accelerations())
 
 
 def accelerations(params, state, forces) -> dict:
@@ -308,4 +319,4 @@ def accelerations(params, state, forces) -> dict:
     {'x1_ddot': 2.0, 'y1_ddot': 0.0, 'theta_ddot': 0.0}
     """
     arguments = system.numeric_inputs(params, state, forces)
-    return system.evaluate(_compiled(), arguments, ("x1_ddot", "y1_ddot", "theta_ddot"))
+    return system.evaluate(acceleration_function(), arguments, ("x1_ddot", "y1_ddot", "theta_ddot"))

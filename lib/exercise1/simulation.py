@@ -53,7 +53,7 @@ def simulate(formulation: str, params, state, forces, *, t_end: float, dt: float
     p, f = arguments[:4], arguments[-4:]
     # Each module's compiled equations (what its accelerations() evaluates after checking its
     # inputs), called directly: the first three outputs are ẍ1, ÿ1, θ̈ in all three.
-    compiled = module._compiled()
+    compiled = module.acceleration_function()
 
     def rhs(_t, y):
         x1_ddot, y1_ddot, theta_ddot = compiled(*p, *y, *f)[:3]

@@ -74,6 +74,11 @@ _STATE_SYMBOLS = tuple(
 )
 
 
+#: The plain symbols every compiled function of exercise 1 takes, in order: m1, m2, h, g, the
+#: state x1, y1, θ and its rates, then the forces f1x, f1y, f2x, f2y.
+PLAIN_ARGUMENTS = (*_PARAM_SYMBOLS, *_STATE_SYMBOLS, *_FORCE_SYMBOLS)
+
+
 def lambdify_plain(expressions):
     """Compile sympy expressions in the plain variables of exercise 1 into one numpy function
     ``f(m1, m2, h, g, x1, y1, theta, x1_dot, y1_dot, theta_dot, f1x, f1y, f2x, f2y)``.
@@ -82,7 +87,7 @@ def lambdify_plain(expressions):
     on the state of Approach 1's coordinates only; anything else left over is an error rather
     than a silent NaN.
     """
-    arguments = (*_PARAM_SYMBOLS, *_STATE_SYMBOLS, *_FORCE_SYMBOLS)
+    arguments = PLAIN_ARGUMENTS
     free = set().union(*(sp.sympify(e).free_symbols for e in expressions))
     unknown = free - set(arguments)
     if unknown:

@@ -19,6 +19,7 @@ lambdified functions (the next call lambdifies again).
 from __future__ import annotations
 
 import functools
+from dataclasses import dataclass
 
 import numpy as np
 import sympy as sp
@@ -48,8 +49,12 @@ from lib.symbols import t, to_plain
 
 __all__ = [
     "METHODS",
+    "SIGMA",
+    "Formula",
     "clear_caches",
     "closure",
+    "formula",
+    "formulas",
     "generalized_dynamics",
     "inverse_dynamics",
     "lambdify_all",
@@ -102,29 +107,124 @@ def _lambdify(args, exprs):
     return sp.lambdify(args, list(exprs), modules="numpy", cse=True)
 
 
-@functools.cache
-def _f_ratios():
+#: The branch sign σ: +1 on the open branch, −1 on the crossed one.
+SIGMA = sp.Symbol("sigma", real=True)
+
+
+@dataclass(frozen=True)
+class Formula:
+    """One numeric formula as the numeric functions evaluate it: sympy ``expressions`` in the
+    symbols of ``arguments`` (a tuple of groups: the unit vectors, the rates, the parameters,
+    …), named by ``outputs``. :mod:`lib.fourbar.numeric` lambdifies each once; the book's
+    browser code (:mod:`lib.book.javascript`) is printed from the same objects, so the two
+    cannot disagree."""
+
+    name: str
+    arguments: tuple
+    expressions: tuple
+    outputs: tuple
+
+    def lambdified(self):
+        return _lambdify(list(self.arguments), self.expressions)
+
+
+def _closure_formula() -> Formula:
+    """B as the intersection of the circle of radius h about A = a e(θ) and the circle of
+    radius b about C = (g, 0): with u = C − A and d = |u|, the foot of B on AC lies ``along``
+    = (h² − b² + d²)/(2d) from A, and B is ``across`` = √(h² − along²) off the line, to the left
+    of A→C on the open branch (σ = +1). Then e(θ + φ) = (B − A)/h, e(ψ) = (B − C)/b, and the
+    angles come from atan2 (φ from e(θ) to e(θ + φ))."""
+    c1, s1 = _UNIT[:2]
+    a, h, b, g = PARAMETERS[:4]
+    ux, uy = g - a * c1, -a * s1
+    d = sp.sqrt(ux**2 + uy**2)
+    along = (h**2 - b**2 + d**2) / (2 * d)
+    across = sp.sqrt(sp.Max(h**2 - along**2, 0))  # 0 at a toggle, to rounding
+    hx = (along * ux - SIGMA * across * uy) / d
+    hy = (along * uy + SIGMA * across * ux) / d
+    rx, ry = a * c1 + hx - g, a * s1 + hy
+    phi = sp.atan2(c1 * hy - s1 * hx, c1 * hx + s1 * hy)
+    return Formula("closure", (_UNIT[:2], (SIGMA,), PARAMETERS),
+                   (phi, sp.atan2(ry, rx), hx / h, hy / h, rx / b, ry / b),
+                   ("phi", "psi", *(str(u) for u in _UNIT[2:])))
+
+
+def _kinematic_formulas() -> list[Formula]:
     dphi, dpsi = velocity_ratios()
     ddphi, ddpsi = acceleration_ratios()
-    first = _lambdify([_UNIT, PARAMETERS], [_numeric(dphi), _numeric(dpsi)])
-    second = _lambdify([_UNIT, _RATIO_ARGS[:2], PARAMETERS], [_numeric(ddphi), _numeric(ddpsi)])
-    return first, second
+    w, wd = _PLAIN["theta_dot"], _PLAIN["theta_ddot"]
+    r1, r2, r11, r22 = _RATIO_ARGS
+    c1, s1 = _UNIT[:2]
+    a, h, b, g = PARAMETERS[:4]
+    return [
+        Formula("assembly", (_UNIT[:2], PARAMETERS),
+                (sp.sqrt((g - a * c1) ** 2 + (a * s1) ** 2), sp.Abs(h - b), h + b),
+                ("d", "lo", "hi")),
+        _closure_formula(),
+        Formula("toggle", (_UNIT,), (_UNIT[3] * _UNIT[4] - _UNIT[2] * _UNIT[5],), ("sin",)),
+        Formula("ratios", (_UNIT, PARAMETERS), (_numeric(dphi), _numeric(dpsi)),
+                ("dphi", "dpsi")),
+        Formula("ratios_second", (_UNIT, tuple(_RATIO_ARGS[:2]), PARAMETERS),
+                (_numeric(ddphi), _numeric(ddpsi)), ("ddphi", "ddpsi")),
+        Formula("rates", (tuple(_RATIO_ARGS), (w, wd)),
+                (r1 * w, r2 * w, r1 * wd + r11 * w**2, r2 * wd + r22 * w**2),
+                ("phi_dot", "psi_dot", "phi_ddot", "psi_ddot")),
+    ]
+
+
+# Formulas come in groups derived together; a group is derived on the first use of one of its
+# formulas (the constrained Lagrange equations are not derived for a Newton–Euler torque).
+_GROUPS = {
+    "kinematics": ("assembly", "closure", "toggle", "ratios", "ratios_second", "rates"),
+    "newton_euler": ("geometry", "newton_euler_rhs", "newton_euler_solution"),
+    "lagrange": ("euler_lagrange", "constrained_rest", "constrained_solution",
+                 "generalized_dynamics"),
+}
 
 
 @functools.cache
-def _f_euler_lagrange():
-    args = [_UNIT, _RATES, _RATIO_ARGS, PARAMETERS]
-    return _lambdify(args, [_numeric(euler_lagrange_torque(in_ratios=True))])
+def _group(name: str) -> dict[str, Formula]:
+    build = {"kinematics": _kinematic_formulas, "newton_euler": _newton_euler_formulas,
+             "lagrange": _lagrange_formulas}[name]
+    return {f.name: f for f in build()}
 
 
-def _solve_linear(matrix, rhs_symbols, unknowns):
-    """Solve matrix · u = rhs_symbols (placeholders) for u with sympy's sparse linear solver."""
-    (solution,) = sp.linsolve((matrix, sp.Matrix(rhs_symbols)), list(unknowns))
-    return [sp.factor_terms(sp.cancel(x)) for x in solution]
+def formula(name: str) -> Formula:
+    """One numeric formula of the four-bar by name (see :func:`formulas`); derived once per
+    process, with its group.
+
+    >>> formula("closure").outputs
+    ('phi', 'psi', 'c_2', 's_2', 'c_3', 's_3')
+    """
+    for group, names in _GROUPS.items():
+        if name in names:
+            return _group(group)[name]
+    raise KeyError(f"no four-bar formula {name!r}; the formulas are "
+                   f"{', '.join(n for names in _GROUPS.values() for n in names)}")
 
 
-@functools.cache
-def _f_newton_euler():
+def formulas() -> dict[str, Formula]:
+    """Every numeric formula of the four-bar, by name, in the order a crank state is evaluated:
+
+    - ``assembly``: (cos θ, sin θ), parameters → |AC| and the range [|h − b|, h + b] it must
+      lie in for the linkage to close;
+    - ``closure``: (cos θ, sin θ), σ, parameters → φ, ψ and the unit vectors e(θ + φ), e(ψ);
+    - ``toggle``: the unit vectors → sin(θ + φ − ψ) (zero at a toggle);
+    - ``ratios``: unit vectors, parameters → φ', ψ'; ``ratios_second`` → φ'', ψ'';
+    - ``rates``: the ratios, θ̇, θ̈ → φ̇, ψ̇, φ̈, ψ̈ (the chain rule along the closure);
+    - ``geometry``: the link vectors a e(θ), h e(θ + φ), b e(ψ);
+    - ``newton_euler_rhs`` and ``newton_euler_solution``: the 9×9 system's right side β and its
+      solution x = A⁻¹β = (F_O, F_A, F_B, F_C, τ);
+    - ``euler_lagrange``: τ; ``constrained_rest``, ``constrained_solution``: τ and λ;
+    - ``generalized_dynamics``: M, M', V'.
+
+    >>> list(formulas())[:3]
+    ['assembly', 'closure', 'toggle']
+    """
+    return {name: formula(name) for names in _GROUPS.values() for name in names}
+
+
+def _newton_euler_formulas() -> list[Formula]:
     # x = A⁻¹ b. A depends on the pin positions only: solved once by sympy in the components of
     # A = a e(θ), B − A = h e(θ + φ) and B − C = b e(ψ), with placeholders β for b — a small
     # rational formula whose denominator is the toggle determinant (B − A) × (B − C).
@@ -137,22 +237,52 @@ def _f_newton_euler():
          "B3": C + sp.Matrix(geometry[4:6]), "C": C}
     matrix = sp.Matrix.vstack(*(w.jacobian(PIN_UNKNOWNS) for w in pin_wrenches(P)))
     x = _solve_linear(matrix, beta, PIN_UNKNOWNS)
-    f_b = _lambdify([_UNIT, _RATES, PARAMETERS], [_numeric(e) for e in ne["b"]])
-    f_x = _lambdify([geometry, beta, PARAMETERS], x)
-    return f_b, f_x
+    c1, s1, c2, s2, c3, s3 = _UNIT
+    a, h, b = PARAMETERS[:3]
+    return [
+        Formula("geometry", (_UNIT, PARAMETERS), (a * c1, a * s1, h * c2, h * s2, b * c3, b * s3),
+                tuple(map(str, geometry))),
+        Formula("newton_euler_rhs", (_UNIT, tuple(_RATES), PARAMETERS),
+                tuple(_numeric(e) for e in ne["b"]), tuple(map(str, beta))),
+        Formula("newton_euler_solution", (geometry, beta, PARAMETERS), tuple(x),
+                tuple(map(str, PIN_UNKNOWNS))),
+    ]
 
 
-@functools.cache
-def _f_constrained_lagrange():
+def _lagrange_formulas() -> list[Formula]:
+    tau = euler_lagrange_torque(in_ratios=True)
     eqs = sp.Matrix(constrained_lagrange_equations()["equations"])
     unknowns = [S.tau, *LAMBDA]
     K = eqs.jacobian(unknowns)
     rest = sp.expand(eqs - K * sp.Matrix(unknowns))
     rho = sp.symbols("rho_1:4", real=True)
     u = _solve_linear(K.applyfunc(_numeric), [-r for r in rho], unknowns)
-    f_rest = _lambdify([_UNIT, _RATES, PARAMETERS], [_numeric(e) for e in rest])
-    f_u = _lambdify([_UNIT, rho, PARAMETERS], u)
-    return f_rest, f_u
+    # the three coefficients of τ = M θ̈ + ½ M' θ̇² + V', exactly as euler_lagrange_torque has them
+    thd, thdd = _theta.diff(t), _theta.diff(t, 2)
+    M, half_M_prime = tau.coeff(thdd), tau.coeff(thd**2)
+    V_prime = tau.xreplace({thdd: 0}).xreplace({thd: 0})
+    ratios = tuple(_RATIO_ARGS)
+    return [
+        Formula("euler_lagrange", (_UNIT, tuple(_RATES), ratios, PARAMETERS), (_numeric(tau),),
+                ("tau",)),
+        Formula("constrained_rest", (_UNIT, tuple(_RATES), PARAMETERS),
+                tuple(_numeric(e) for e in rest), tuple(map(str, rho))),
+        Formula("constrained_solution", (_UNIT, rho, PARAMETERS), tuple(u),
+                ("tau", "lambda_1", "lambda_2")),
+        Formula("generalized_dynamics", (_UNIT, ratios, PARAMETERS),
+                (_numeric(M), _numeric(2 * half_M_prime), _numeric(V_prime)), ("M", "dM", "dV")),
+    ]
+
+
+def _solve_linear(matrix, rhs_symbols, unknowns):
+    """Solve matrix · u = rhs_symbols (placeholders) for u with sympy's sparse linear solver."""
+    (solution,) = sp.linsolve((matrix, sp.Matrix(rhs_symbols)), list(unknowns))
+    return [sp.factor_terms(sp.cancel(x)) for x in solution]
+
+
+@functools.cache
+def _f(name: str):
+    return formula(name).lambdified()
 
 
 def _broadcast(values, shape):
@@ -216,30 +346,18 @@ def closure(lb: FourBar, theta, branch: str = "open"):
 
 
 def _closure(lb, theta, sign):
-    """φ, ψ and the unit vectors (cos θ, sin θ, cos(θ+φ), sin(θ+φ), cos ψ, sin ψ)."""
+    """φ, ψ and the unit vectors (cos θ, sin θ, cos(θ+φ), sin(θ+φ), cos ψ, sin ψ), from the
+    ``closure`` formula where the linkage assembles (checked here first)."""
     c1, s1 = np.cos(theta), np.sin(theta)
-    ax, ay = lb.a * c1, lb.a * s1
-    ux, uy = lb.g - ax, -ay  # A → C
-    d2 = ux * ux + uy * uy
-    d = np.sqrt(d2)
-    lo, hi = abs(lb.h - lb.b), lb.h + lb.b
+    d, lo, hi = _f("assembly")((c1, s1), lb.values)
     slack = ASSEMBLY_TOLERANCE * hi
     bad = (d < lo - slack) | (d > hi + slack)
     if np.any(bad):
         _cannot_close(lb, theta, d, bad, lo, hi)
     if np.any(d == 0):  # A on C (a = g, θ = 0): with h = b the coupler angle is undetermined
         raise ValueError("A coincides with C (a = g at θ = 0): the coupler angle is undetermined")
-    along = (lb.h**2 - lb.b**2 + d2) / (2 * d)  # distance from A to the foot of B on AC
-    across = np.sqrt(np.maximum(lb.h**2 - along * along, 0.0))  # height of B over AC
-    # h e(θ + φ) = B − A = (along · u + sign · across · J u)/|u|
-    hx = (along * ux - sign * across * uy) / d
-    hy = (along * uy + sign * across * ux) / d
-    rx, ry = ax + hx - lb.g, ay + hy  # b e(ψ) = B − C
-    phi = np.arctan2(c1 * hy - s1 * hx, c1 * hx + s1 * hy)  # from e(θ) to B − A
-    psi = np.arctan2(ry, rx)  # direction of B − C
-    n2, n3 = np.sqrt(hx * hx + hy * hy), np.sqrt(rx * rx + ry * ry)  # h and b, to rounding
-    unit = (c1, s1, hx / n2, hy / n2, rx / n3, ry / n3)
-    return phi, psi, unit
+    phi, psi, c2, s2, c3, s3 = _f("closure")((c1, s1), (sign,), lb.values)
+    return phi, psi, (c1, s1, c2, s2, c3, s3)
 
 
 def _cannot_close(lb, theta, d, bad, lo, hi):
@@ -257,7 +375,7 @@ def _cannot_close(lb, theta, d, bad, lo, hi):
 
 
 def _check_toggle(theta, unit):
-    s = unit[3] * unit[4] - unit[2] * unit[5]  # sin(θ + φ − ψ)
+    (s,) = _f("toggle")(unit)  # sin(θ + φ − ψ)
     near = np.abs(s) < TOGGLE_TOLERANCE
     if np.any(near):
         where = np.flatnonzero(np.ravel(near))
@@ -329,38 +447,23 @@ def _evaluate(lb, theta, theta_dot, theta_ddot, sign, method):
     phi, psi, unit = _closure(lb, theta, sign)
     _check_toggle(theta, unit)
     params = lb.values
-    f_first, f_second = _f_ratios()
-    dphi, dpsi = _broadcast(f_first(unit, params), shape)
-    ddphi, ddpsi = _broadcast(f_second(unit, [dphi, dpsi], params), shape)
-    w2 = theta_dot * theta_dot
-    phi_dot, psi_dot = dphi * theta_dot, dpsi * theta_dot
-    phi_ddot = dphi * theta_ddot + ddphi * w2
-    psi_ddot = dpsi * theta_ddot + ddpsi * w2
+    dphi, dpsi = _broadcast(_f("ratios")(unit, params), shape)
+    ddphi, ddpsi = _broadcast(_f("ratios_second")(unit, [dphi, dpsi], params), shape)
+    ratios = [dphi, dpsi, ddphi, ddpsi]
+    phi_dot, psi_dot, phi_ddot, psi_ddot = _broadcast(
+        _f("rates")(ratios, [theta_dot, theta_ddot]), shape)
     rates = [theta_dot, phi_dot, psi_dot, theta_ddot, phi_ddot, psi_ddot]
-    f_b, f_x = _f_newton_euler()
-    c1, s1, c2, s2, c3, s3 = unit
-    geometry = [lb.a * c1, lb.a * s1, lb.h * c2, lb.h * s2, lb.b * c3, lb.b * s3]
-    x = _broadcast(f_x(geometry, f_b(unit, rates, params), params), shape)
+    geometry = _broadcast(_f("geometry")(unit, params), shape)
+    x = _broadcast(_f("newton_euler_solution")(
+        geometry, _f("newton_euler_rhs")(unit, rates, params), params), shape)
     if method == "newton_euler":
         tau = x[8]
     elif method == "euler_lagrange":
-        (tau,) = _broadcast(_f_euler_lagrange()(unit, rates, [dphi, dpsi, ddphi, ddpsi], params),
-                            shape)
+        (tau,) = _broadcast(_f("euler_lagrange")(unit, rates, ratios, params), shape)
     else:
-        f_rest, f_u = _f_constrained_lagrange()
-        tau = _broadcast(f_u(unit, f_rest(unit, rates, params), params), shape)[0]
+        rest = _f("constrained_rest")(unit, rates, params)
+        tau = _broadcast(_f("constrained_solution")(unit, rest, params), shape)[0]
     return [tau, phi, psi, phi_dot, psi_dot, phi_ddot, psi_ddot, *x[:8]]
-
-
-@functools.cache
-def _f_generalized_dynamics():
-    # the three coefficients of τ = M θ̈ + ½ M' θ̇² + V', exactly as euler_lagrange_torque has them
-    tau = euler_lagrange_torque(in_ratios=True)
-    thd, thdd = _theta.diff(t), _theta.diff(t, 2)
-    M, half_M_prime = tau.coeff(thdd), tau.coeff(thd**2)
-    V_prime = tau.xreplace({thdd: 0}).xreplace({thd: 0})
-    return _lambdify([_UNIT, _RATIO_ARGS, PARAMETERS],
-                     [_numeric(M), _numeric(2 * half_M_prime), _numeric(V_prime)])
 
 
 def generalized_dynamics(lb: FourBar, theta, branch: str = "open"):
@@ -384,19 +487,14 @@ def generalized_dynamics(lb: FourBar, theta, branch: str = "open"):
     theta = _angles(theta, "theta")
     _phi_values, _psi_values, unit = _closure(lb, theta, sign)
     _check_toggle(theta, unit)
-    f_first, f_second = _f_ratios()
-    dphi, dpsi = _broadcast(f_first(unit, lb.values), theta.shape)
-    ddphi, ddpsi = _broadcast(f_second(unit, [dphi, dpsi], lb.values), theta.shape)
-    M, dM, dV = _broadcast(_f_generalized_dynamics()(unit, [dphi, dpsi, ddphi, ddpsi],
-                                                     lb.values), theta.shape)
+    dphi, dpsi = _broadcast(_f("ratios")(unit, lb.values), theta.shape)
+    ddphi, ddpsi = _broadcast(_f("ratios_second")(unit, [dphi, dpsi], lb.values), theta.shape)
+    M, dM, dV = _broadcast(_f("generalized_dynamics")(unit, [dphi, dpsi, ddphi, ddpsi],
+                                                      lb.values), theta.shape)
     return _out(M), _out(dM), _out(dV)
 
 
 # =========================================================================== caches
-_CACHED = (_f_ratios, _f_euler_lagrange, _f_newton_euler, _f_constrained_lagrange,
-           _f_generalized_dynamics)
-
-
 def lambdify_all() -> None:
     """Lambdify every numeric function now, once (:func:`inverse_dynamics` and
     :func:`generalized_dynamics` otherwise do it on demand, on their first call): to pay that
@@ -404,8 +502,8 @@ def lambdify_all() -> None:
 
     >>> lambdify_all()
     """
-    for build in _CACHED:
-        build()
+    for name in formulas():
+        _f(name)
 
 
 def clear_caches() -> None:
@@ -421,5 +519,4 @@ def clear_caches() -> None:
     >>> bool(inverse_dynamics(lb, 0.5, 2.0, 0.0)["tau"] == before)
     True
     """
-    for build in _CACHED:
-        build.cache_clear()
+    _f.cache_clear()

@@ -1,7 +1,7 @@
 """Planted mistakes for lib/fourbar/numeric.py (see tests/mutation_check.py).
 
-The numeric closure, its checks (branches, assembly, toggles) and the rates built from the
-ratios: tests/fourbar/test_numeric.py must catch each one.
+The closure formula and its checks (branches, assembly, toggles) and the rates formula built
+from the ratios: tests/fourbar/test_numeric.py must catch each one.
 """
 
 MODULE = "lib/fourbar/numeric.py"
@@ -10,11 +10,13 @@ MUTANTS = [
     ("open and crossed branches swapped",
      'return 1.0 if branch == "open" else -1.0', 'return -1.0 if branch == "open" else 1.0'),
     ("single-argument arctangent for ψ",
-     "psi = np.arctan2(ry, rx)  # direction of B − C", "psi = np.arctan(ry / rx)"),
-    ("φ̈ without the θ̇² term", "phi_ddot = dphi * theta_ddot + ddphi * w2",
-     "phi_ddot = dphi * theta_ddot"),
+     "(phi, sp.atan2(ry, rx), hx / h", "(phi, sp.atan(ry / rx), hx / h"),
+    ("φ̈ without the θ̇² term", "(r1 * w, r2 * w, r1 * wd + r11 * w**2,",
+     "(r1 * w, r2 * w, r1 * wd,"),
     ("toggle positions not detected", "near = np.abs(s) < TOGGLE_TOLERANCE",
      "near = np.abs(s) < 0"),
     ("only the upper assembly limit checked", "bad = (d < lo - slack) | (d > hi + slack)",
      "bad = d > hi + slack"),
+    ("the closure's branch sign flipped in the sympy formula",
+     "hx = (along * ux - SIGMA * across * uy) / d", "hx = (along * ux + SIGMA * across * uy) / d"),
 ]

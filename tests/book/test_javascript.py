@@ -1,0 +1,127 @@
+"""lib/book/javascript.py: the JavaScript the static book computes with, evaluated in headless
+Chromium (no network, no kernel), agrees with lib — the four-bar's τ, angles, rates and pin
+forces with lib.fourbar.inverse_dynamics at random linkages and states on both branches, and
+exercise 1's accelerations with each formulation's own numeric interface — to 1e-9."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from lib import fourbar
+from lib.book import javascript
+from lib.exercise1 import approach1, approach2, newton_euler, system
+
+RTOL = 1e-9
+RNG = np.random.default_rng(20261217)
+
+
+def _relative(got, expected):
+    got, expected = np.asarray(got, float), np.asarray(expected, float)
+    return float(np.max(np.abs(got - expected) / np.maximum(np.abs(expected), 1.0)))
+
+
+@pytest.fixture(scope="module")
+def page(browser):
+    """A blank page with the generated modules loaded as ES modules (from strings: nothing is
+    fetched), exposed as window.fourbar and window.exercise1."""
+    page = browser.new_page()
+    errors = []
+    page.on("console", lambda m: m.type in ("error", "warning") and errors.append(m.text))
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.route("**/*", lambda route: route.abort())  # nothing leaves the page
+    page.set_content("<!doctype html><title>generated code</title>")
+    for name, source in (("fourbar", javascript.fourbar_module()),
+                         ("exercise1", javascript.exercise1_module())):
+        page.evaluate("""([name, source]) => import(URL.createObjectURL(
+                           new Blob([source], {type: "text/javascript"})))
+                         .then(module => { window[name] = module; })""", [name, source])
+    yield page
+    assert errors == [], errors
+    page.close()
+
+
+def _linkages(n):
+    """n random linkages that assemble somewhere, with a crank angle where they do, away from
+    the toggles, on a random branch, and a random crank rate and acceleration."""
+    cases = []
+    while len(cases) < n:
+        a, h, b, g = RNG.uniform(0.5, 3.0, 4)
+        masses = RNG.uniform(0.2, 3.0, 3)
+        inertias = masses * np.array([a, h, b]) ** 2 / 12 * RNG.uniform(0, 2, 3)
+        try:
+            lb = fourbar.FourBar(a, h, b, g, *masses, *inertias, G=RNG.uniform(0, 15))
+        except ValueError:
+            continue
+        theta = RNG.uniform(-math.pi, math.pi)
+        branch = str(RNG.choice(fourbar.BRANCHES))
+        try:
+            expected = fourbar.inverse_dynamics(lb, theta, RNG.uniform(-4, 4),
+                                                RNG.uniform(-10, 10), branch)
+        except ValueError:  # does not close there, or a toggle: tried below separately
+            continue
+        cases.append((lb, theta, branch, expected))
+    return cases
+
+
+def test_the_four_bar_in_the_browser_is_lib_to_1e9_at_200_linkages_on_both_branches(page):
+    cases = []
+    for lb, theta, branch, _ in _linkages(200):
+        theta_dot, theta_ddot = RNG.uniform(-4, 4), RNG.uniform(-10, 10)
+        cases.append((lb, theta, theta_dot, theta_ddot, branch))
+    assert {c[4] for c in cases} == set(fourbar.BRANCHES)
+    inputs = [[list(lb.values), theta, w, wd, 1 if branch == "open" else -1]
+              for lb, theta, w, wd, branch in cases]
+    got = page.evaluate("cases => cases.map(c => fourbar.inverseDynamics(...c))", inputs)
+    names = page.evaluate("fourbar.OUTPUTS")
+    worst = 0.0
+    for (lb, theta, w, wd, branch), row in zip(cases, got, strict=True):
+        expected = fourbar.inverse_dynamics(lb, theta, w, wd, branch)
+        flat = {k: v for k, v in expected.items() if not k.startswith("F_")}
+        for pin in "OABC":
+            flat[f"F_{pin}x"], flat[f"F_{pin}y"] = expected[f"F_{pin}"]
+        assert row is not None, (lb, theta, branch)
+        worst = max(worst, _relative(row, [flat[k] for k in names]))
+    assert worst <= RTOL, worst
+
+
+def test_where_the_linkage_cannot_close_or_toggles_the_browser_says_so(page):
+    lb = fourbar.FourBar(1.0, 3.0, 2.5, 3.0, 1.0, 2.0, 1.5)
+    short = fourbar.FourBar(2.0, 1.0, 1.0, 3.0, 1.0, 1.0, 1.0)  # cannot reach at θ = π
+    with pytest.raises(ValueError, match="cannot close"):
+        fourbar.closure(short, math.pi)
+    state = page.evaluate("p => fourbar.crankState(p, Math.PI, 1)", list(short.values))
+    assert state["closes"] is False and state["d"] > state["hi"]
+    assert page.evaluate("p => fourbar.inverseDynamics(p, Math.PI, 1, 0, 1)",
+                         list(short.values)) is None
+    # a toggle: a linkage whose coupler and rocker are aligned at θ = 0 (|AC| = h + b)
+    toggling = fourbar.FourBar(1.0, 1.2, 0.8, 3.0, 1.0, 1.0, 1.0)
+    with pytest.raises(ValueError, match="toggle"):
+        fourbar.inverse_dynamics(toggling, 0.0, 1.0, 0.0)
+    assert page.evaluate("p => fourbar.crankState(p, 0, 1).toggle", list(toggling.values))
+    assert page.evaluate("p => fourbar.crankState(p, 0.5, 1).toggle", list(lb.values)) is False
+
+
+@pytest.mark.parametrize("formulation", [approach1, approach2, newton_euler],
+                         ids=lambda m: m.__name__.rpartition(".")[2])
+def test_exercise_1_in_the_browser_is_each_formulation_to_1e9(page, formulation):
+    name = formulation.__name__.rpartition(".")[2]
+    n = 200
+    params = {"m1": 10 ** RNG.uniform(-1, 1, n), "m2": 10 ** RNG.uniform(-1, 1, n),
+              "h": RNG.uniform(0.1, 3, n), "g": RNG.uniform(0, 15, n)}
+    state = {k: RNG.uniform(-3, 3, n) for k in system.STATE_KEYS}
+    forces = {"f1": RNG.normal(0, 5, (2, n)), "f2": RNG.normal(0, 5, (2, n))}
+    expected = formulation.accelerations(params, state, forces)
+    inputs = [[[params[k][i] for k in system.PARAM_KEYS],
+               [state[k][i] for k in system.STATE_KEYS],
+               [*forces["f1"][:, i], *forces["f2"][:, i]]] for i in range(n)]
+    got = np.array(page.evaluate(f"cases => cases.map(c => exercise1.{name}(...c))", inputs))
+    for k, key in enumerate(("x1_ddot", "y1_ddot", "theta_ddot")):
+        assert _relative(got[:, k], expected[key]) <= RTOL, key
+
+
+def test_the_modules_are_self_contained_text():
+    for source in (javascript.fourbar_module(), javascript.exercise1_module()):
+        assert "import " not in source and "fetch(" not in source
+        json.dumps(source)  # embeddable in a page or a widget's state as it is

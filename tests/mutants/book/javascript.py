@@ -1,0 +1,23 @@
+"""Planted mistakes for lib/book/javascript.py (see tests/mutation_check.py): the browser's
+physics must stay lib's, which the in-browser agreement tests must notice."""
+
+MODULE = "lib/book/javascript.py"
+TESTS = ["tests/book/test_javascript.py"]
+MUTANTS = [
+    ("a sign flipped in the sympy τ and pin forces handed to the printer",
+     "parts.append(formula_function(name, f.arguments, f.expressions, f.outputs))",
+     "parts.append(formula_function(name, f.arguments, [-e for e in f.expressions] "
+     "if name == 'newton_euler_solution' else f.expressions, f.outputs))"),
+    ("the branch sign lost on the way to the closure",
+     "closure(crank, [sigma], p);", "closure(crank, [1], p);"),
+    ("the toggle never reported", "toggle: Math.abs(sin) < TOGGLE_TOLERANCE",
+     "toggle: false"),
+    ("the rates fed to Newton–Euler in the wrong order",
+     "[thetaDot, phiDot, psiDot, thetaDdot, phiDdot, psiDdot]",
+     "[thetaDot, psiDot, phiDot, thetaDdot, phiDdot, psiDdot]"),
+    ("exercise 1's state and forces swapped",
+     "groups = (system.PLAIN_ARGUMENTS[:4], system.PLAIN_ARGUMENTS[4:10],\n"
+     "              system.PLAIN_ARGUMENTS[10:])",
+     "groups = (system.PLAIN_ARGUMENTS[:4], system.PLAIN_ARGUMENTS[10:],\n"
+     "              system.PLAIN_ARGUMENTS[4:10])"),
+]
