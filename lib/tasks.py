@@ -163,9 +163,16 @@ def test(args) -> int:
 
 
 def lab(args) -> int:
-    """Open the book's notebooks in JupyterLab (the ipywidgets extension is included)."""
+    """Open the book's notebooks in JupyterLab (the ipywidgets extension is included). As root
+    (a container, CI) JupyterLab refuses to start unless told ``--allow-root``: it is added."""
     setup()
-    return _run([_bin("jupyter"), "lab", "--notebook-dir", ROOT / "book", *args])
+    return _run(lab_command(args))
+
+
+def lab_command(args) -> list:
+    """The JupyterLab command line of :func:`lab`."""
+    extra = ["--allow-root"] if os.geteuid() == 0 and "--allow-root" not in args else []
+    return [_bin("jupyter"), "lab", "--notebook-dir", ROOT / "book", *extra, *args]
 
 
 def bench(args) -> int:

@@ -22,7 +22,6 @@ PRESENTATION_AND_GRADING = ("lib.book", "lib.grading", "lib.grade")
 MAX_LINES = 650  # "~600": a module that passes it is split by responsibility
 # The modules whose tests live in a file not named after them, and why.
 TESTED_ELSEWHERE = {
-    "lib/tasks.py": "tests/test_book.py and tests/test_lint.py run its commands",
     "lib/book/sphinx_extension.py": "tests/test_book.py builds the book with it and checks "
                                     "every page in a browser",
 }
