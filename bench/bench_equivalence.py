@@ -29,7 +29,7 @@ FORCES = {"f1": (0.5, 3.0), "f2": (-1.0, 4.0)}
 
 def measure(repeat: int) -> list[Row]:
     rows = []
-    imports = "from lib import approach1, approach2, newton_euler, equivalence as e"
+    imports = "from lib.exercise1 import approach1, approach2, newton_euler, equivalence as e"
     baseline = fresh_process_seconds(f"import time; s = time.perf_counter(); {imports}; "
                       "print(time.perf_counter() - s)", repeat)
     for name, proofs in CHAPTERS.items():

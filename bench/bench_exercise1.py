@@ -7,7 +7,6 @@ sympy and lib.symbols; for the vectorized accelerations, numpy's batched solve o
 
 from __future__ import annotations
 
-import importlib
 import sys
 from pathlib import Path
 
@@ -16,9 +15,11 @@ from run import Row, fresh_process_seconds, timed
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
+from lib.exercise1 import approach1, approach2, newton_euler  # noqa: E402
 from tests.exercise1.reference import random_inputs  # noqa: E402
 
 FORMULATIONS = ("approach1", "approach2", "newton_euler")
+MODULES = dict(zip(FORMULATIONS, (approach1, approach2, newton_euler), strict=True))
 N = 100_000
 
 
@@ -44,7 +45,7 @@ def measure(repeat: int) -> list[Row]:
     b = np.random.default_rng(3).normal(size=(N, 3, 1))
     solve_s, _ = timed(lambda: np.linalg.solve(A, b), max(repeat, 5))
     for name in FORMULATIONS:
-        module = importlib.import_module(f"lib.{name}")
+        module = MODULES[name]
         module.accelerations(*one)  # derive and compile outside the timing
         vector_s, _ = timed(lambda module=module: module.accelerations(*inputs), max(repeat, 5))
         rows.append(Row(f"{name}: accelerations, 1e5 states vectorized", vector_s,
