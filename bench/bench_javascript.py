@@ -94,9 +94,7 @@ def measure(repeat: int) -> list[Row]:
         page.set_content("<!doctype html><title>bench</title>")
         for name, source in (("fourbar", javascript.fourbar_module()),
                              ("exercise1", javascript.exercise1_module())):
-            page.evaluate("""([name, source]) => import(URL.createObjectURL(
-                               new Blob([source], {type: "text/javascript"})))
-                             .then(m => { window[name] = m; })""", [name, source])
+            page.evaluate(javascript.LOADER, [name, source])
         four, four_base, ex1, ex1_base = [], [], [], []
         for _ in range(repeat):
             t, b = page.evaluate(_FOURBAR, [list(lb.values), 720])

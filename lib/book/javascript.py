@@ -27,7 +27,14 @@ import re
 import sympy as sp
 from sympy.printing.jscode import JavascriptCodePrinter
 
-__all__ = ["FOURBAR_COMPOSED", "exercise1_module", "formula_function", "fourbar_module"]
+__all__ = ["FOURBAR_COMPOSED", "LOADER", "exercise1_module", "formula_function",
+           "fourbar_module"]
+
+#: A JavaScript function ``([name, source]) => Promise`` that imports an ES module from its
+#: source text (a blob: URL, nothing fetched) and sets it as ``window[name]``: how the tests
+#: and the bench load these modules into a page (playwright's ``page.evaluate(LOADER, ...)``).
+LOADER = """([name, source]) => import(URL.createObjectURL(
+  new Blob([source], {type: "text/javascript"}))).then(module => { window[name] = module; })"""
 
 _PRINTER = JavascriptCodePrinter({"strict": False})
 

@@ -34,9 +34,7 @@ def page(browser):
     page.set_content("<!doctype html><title>generated code</title>")
     for name, source in (("fourbar", javascript.fourbar_module()),
                          ("exercise1", javascript.exercise1_module())):
-        page.evaluate("""([name, source]) => import(URL.createObjectURL(
-                           new Blob([source], {type: "text/javascript"})))
-                         .then(module => { window[name] = module; })""", [name, source])
+        page.evaluate(javascript.LOADER, [name, source])
     yield page
     assert errors == [], errors
     page.close()
