@@ -329,3 +329,48 @@ def test_a_module_may_use_its_own_private_names(tmp_path):
     root = _tree(tmp_path, {**CLEAN, "lib/planar.py": "def _a():\n    return 1\n\n\n"
                                                       "import lib.planar\nx = lib.planar._a\n"})
     assert private_imports(root) == []
+
+
+# ----------------------------------------------------------------------------- pages
+def stale_names(root: Path) -> list[str]:
+    """Names ``lib.x.y`` and paths ``lib/x/y.py`` in the book's pages, notebooks, README and
+    configuration that do not exist (a page left behind by a move). Names are resolved by
+    importing the real package: the longest importable prefix must have the rest as
+    attributes."""
+    import importlib
+
+    files = [*sorted((root / "book").rglob("*.md")), *sorted((root / "book").rglob("*.ipynb")),
+             root / "README.md", root / "_config.yml"]
+    bad = []
+    for path in (p for p in files if p.is_file()):
+        text = path.read_text()
+        for name in sorted(set(re.findall(r"(?<![\w/.])lib(?:\.[a-z_]\w*)+", text))):
+            if name in ("lib.x",):  # the README's rule uses it as a placeholder
+                continue
+            parts, found = name.split("."), False
+            for k in range(len(parts), 0, -1):
+                try:
+                    value = importlib.import_module(".".join(parts[:k]))
+                except ModuleNotFoundError:
+                    continue
+                found = True
+                for attribute in parts[k:]:
+                    found = found and hasattr(value, attribute)
+                    value = getattr(value, attribute, None)
+                break
+            if not found:
+                bad.append(f"{path.relative_to(root)} names {name}")
+        for relative in sorted(set(re.findall(r"(?<![\w/])lib/[\w/]+\.py", text))):
+            if not (root / relative).exists():
+                bad.append(f"{path.relative_to(root)} names {relative}")
+    return bad
+
+
+def test_the_pages_name_only_what_exists():
+    assert stale_names(ROOT) == []
+
+
+def test_a_stale_name_on_a_page_is_found(tmp_path):
+    root = _tree(tmp_path, {"README.md": "see `lib.approach1` and lib/fourbar.py\n",
+                            "lib/__init__.py": ""})
+    assert stale_names(root) == ["README.md names lib.approach1", "README.md names lib/fourbar.py"]
