@@ -40,6 +40,25 @@ def browser():
         browser.close()
 
 
+def lib_name_exists(name: str) -> bool:
+    """Whether ``lib.a.b.c`` names a module of the real package or a name inside one: the
+    longest importable prefix must have the rest as attributes."""
+    import importlib
+
+    parts = name.split(".")
+    for k in range(len(parts), 0, -1):
+        try:
+            value = importlib.import_module(".".join(parts[:k]))
+        except ModuleNotFoundError:
+            continue
+        for attribute in parts[k:]:
+            if not hasattr(value, attribute):
+                return False
+            value = getattr(value, attribute)
+        return True
+    return False
+
+
 @pytest.fixture(scope="session")
 def root() -> Path:
     return ROOT

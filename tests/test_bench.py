@@ -9,7 +9,7 @@ import re
 
 import pytest
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, lib_name_exists
 
 BENCHES = sorted((ROOT / "bench").glob("bench_*.py"))
 
@@ -50,20 +50,7 @@ def _check_code_imports(text: str, path):
 
 
 def _importable_prefix(name: str, path):
-    """``lib.a.b.c`` names a module, or a name inside one: the longest importable prefix must
-    have the rest as attributes."""
-    parts = name.split(".")
-    for k in range(len(parts), 0, -1):
-        try:
-            module = importlib.import_module(".".join(parts[:k]))
-        except ModuleNotFoundError:
-            continue
-        value = module
-        for attribute in parts[k:]:
-            assert hasattr(value, attribute), f"{path.name} names {name}"
-            value = getattr(value, attribute)
-        return
-    raise AssertionError(f"{path.name} names {name}")
+    assert lib_name_exists(name), f"{path.name} names {name}"
 
 
 def test_a_planted_stale_name_is_found(tmp_path):

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, lib_name_exists
 
 PHYSICS = ("lib.exercise1", "lib.fourbar", "lib.planar", "lib.symbols")
 PRESENTATION_AND_GRADING = ("lib.book", "lib.grading", "lib.grade")
@@ -337,8 +337,6 @@ def stale_names(root: Path) -> list[str]:
     configuration that do not exist (a page left behind by a move). Names are resolved by
     importing the real package: the longest importable prefix must have the rest as
     attributes."""
-    import importlib
-
     files = [*sorted((root / "book").rglob("*.md")), *sorted((root / "book").rglob("*.ipynb")),
              root / "README.md", root / "_config.yml"]
     bad = []
@@ -347,17 +345,7 @@ def stale_names(root: Path) -> list[str]:
         for name in sorted(set(re.findall(r"(?<![\w/.])lib(?:\.[a-z_]\w*)+", text))):
             if name in ("lib.x",):  # the README's rule uses it as a placeholder
                 continue
-            parts, found = name.split("."), False
-            for k in range(len(parts), 0, -1):
-                try:
-                    value = importlib.import_module(".".join(parts[:k]))
-                except ModuleNotFoundError:
-                    continue
-                found = True
-                for attribute in parts[k:]:
-                    found = found and hasattr(value, attribute)
-                    value = getattr(value, attribute, None)
-                break
+            found = lib_name_exists(name)
             if not found:
                 bad.append(f"{path.relative_to(root)} names {name}")
         for relative in sorted(set(re.findall(r"(?<![\w/])lib/[\w/]+\.py", text))):
