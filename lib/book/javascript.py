@@ -40,8 +40,9 @@ _PRINTER = JavascriptCodePrinter({"strict": False})
 
 
 def _identifier(symbol: sp.Symbol) -> str:
-    """A JavaScript identifier for a sympy symbol (``phi'`` → ``phi_1``, ``lambda`` kept
-    apart from keywords by the ``v_`` prefix every name gets)."""
+    """A JavaScript identifier for a sympy symbol: ``phi'`` → ``v_phi_p``; the ``v_`` prefix
+    every name gets keeps names such as ``lambda_1`` apart from keywords and from the cse
+    temporaries ``c0, c1, ...``."""
     name = re.sub(r"\W", "_", str(symbol).replace("'", "_p"))
     return f"v_{name}"
 
