@@ -141,7 +141,10 @@ def exercise1_module() -> str:
     """Exercise 1's accelerations as an ES module: ``approach1``, ``approach2`` and
     ``newton_euler``, each ``f(params, state, forces)`` with the arrays (m1, m2, h, g),
     (x1, y1, θ, ẋ1, ẏ1, θ̇) and (f1x, f1y, f2x, f2y), returning each formulation's
-    ``numeric_accelerations()`` in order (ẍ1, ÿ1, θ̈ first)."""
+    ``numeric_accelerations()`` in order (ẍ1, ÿ1, θ̈ first); and ``approach2_cartesian(params,
+    state, forces, gains)`` with the Cartesian state (x1, y1, x2, y2 and rates) and Baumgarte's
+    gains (α, β), returning [ẍ1, ÿ1, ẍ2, ÿ2, λ] (:func:`lib.exercise1.approach2.
+    numeric_cartesian_accelerations`)."""
     from lib.exercise1 import approach1, approach2, newton_euler, system
 
     groups = (system.PLAIN_ARGUMENTS[:4], system.PLAIN_ARGUMENTS[4:10],
@@ -151,4 +154,8 @@ def exercise1_module() -> str:
     for name, module in (("approach1", approach1), ("approach2", approach2),
                          ("newton_euler", newton_euler)):
         parts.append(formula_function(name, groups, module.numeric_accelerations()))
+    # Approach 2 as it stands, in its own Cartesian coordinates, with Baumgarte's gains
+    parts.append(formula_function("approach2_cartesian", approach2.CARTESIAN_ARGUMENTS,
+                                  approach2.numeric_cartesian_accelerations(),
+                                  ["x1_ddot", "y1_ddot", "x2_ddot", "y2_ddot", "lam"]))
     return "\n\n".join(parts) + "\n"

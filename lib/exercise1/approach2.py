@@ -31,11 +31,17 @@ from lib.exercise1 import system
 from lib.symbols import ex1, t, to_plain
 
 __all__ = [
+    "ALPHA",
+    "BETA",
+    "CARTESIAN_ARGUMENTS",
     "COORDINATES",
+    "acceleration_function",
     "accelerations",
     "angular_acceleration",
     "applied_forces",
     "augmented_lagrangian",
+    "cartesian_acceleration_function",
+    "cartesian_accelerations",
     "constraint",
     "constraint_acceleration",
     "constraint_rate",
@@ -44,9 +50,12 @@ __all__ = [
     "lagrange_terms",
     "multiplier",
     "multiplier_in_theta",
+    "numeric_accelerations",
+    "numeric_cartesian_accelerations",
     "relative_acceleration",
     "rod_force",
     "rod_kinematics",
+    "stabilized_constraint_acceleration",
     "vector_equations",
 ]
 
@@ -365,11 +374,37 @@ def stabilized_constraint_acceleration() -> sp.Eq:
     return sp.Eq(exact.lhs, exact.rhs - extra)
 
 
+#: The arguments of the Cartesian accelerations, in order: the parameters (m1, m2, h, g), the
+#: state (:data:`lib.exercise1.system.CARTESIAN_STATE_KEYS`), the forces (f1x, f1y, f2x, f2y)
+#: and Baumgarte's gains (α, β).
+CARTESIAN_ARGUMENTS = (
+    (ex1.m1, ex1.m2, ex1.h, ex1.g),
+    tuple(sp.Symbol(n, real=True) for n in system.CARTESIAN_STATE_KEYS),
+    (ex1.f1x, ex1.f1y, ex1.f2x, ex1.f2y),
+    (ALPHA, BETA),
+)
+
+
+@cache
+def numeric_cartesian_accelerations() -> tuple:
+    """[ẍ1, ÿ1, ẍ2, ÿ2, λ] solved from :func:`equations_of_motion` and
+    :func:`stabilized_constraint_acceleration`, in the plain symbols of
+    :data:`CARTESIAN_ARGUMENTS`: what :func:`cartesian_acceleration_function` lambdifies and
+    what the book's browser code is printed from (:mod:`lib.book.javascript`). Cached."""
+    unknowns = [*_q_ddot, ex1.lam]
+    stabilized = stabilized_constraint_acceleration()
+    equations = [eq.lhs - eq.rhs for eq in equations_of_motion()]
+    equations.append(stabilized.lhs - stabilized.rhs)
+    A, b = sp.linear_eq_to_matrix([sp.expand(e) for e in equations], unknowns)
+    coordinates = (ex1.x1, ex1.y1, ex1.x2, ex1.y2)
+    return tuple(to_plain(sp.Matrix(A.LUsolve(b)), coordinates))
+
+
 @cache
 def cartesian_acceleration_function():
     """The numeric function ``f(m1, m2, h, g, *state, f1x, f1y, f2x, f2y, alpha, beta)`` →
-    ``[ẍ1, ÿ1, ẍ2, ÿ2, λ]``, lambdified once (cached) from :func:`equations_of_motion` and
-    :func:`stabilized_constraint_acceleration`; ``state`` in the order of
+    ``[ẍ1, ÿ1, ẍ2, ÿ2, λ]``, lambdified once (cached) from
+    :func:`numeric_cartesian_accelerations`; ``state`` in the order of
     :data:`lib.exercise1.system.CARTESIAN_STATE_KEYS`.
 
     It checks nothing: it is for integrators, which call it many times after
@@ -379,19 +414,9 @@ def cartesian_acceleration_function():
     >>> [round(float(v), 12) for v in f(1, 1, 1, 0, 0, 0, 1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 0, 0)]
     [2.0, 0.0, -2.0, 0.0, -1.0]
     """
-    unknowns = [*_q_ddot, ex1.lam]
-    stabilized = stabilized_constraint_acceleration()
-    equations = [eq.lhs - eq.rhs for eq in equations_of_motion()]
-    equations.append(stabilized.lhs - stabilized.rhs)
-    A, b = sp.linear_eq_to_matrix([sp.expand(e) for e in equations], unknowns)
-    solution = A.LUsolve(b)
-    coordinates = (ex1.x1, ex1.y1, ex1.x2, ex1.y2)
-    plain = to_plain(sp.Matrix(solution), coordinates)
-    state = [sp.Symbol(n, real=True) for n in system.CARTESIAN_STATE_KEYS]
-    parameters = (ex1.m1, ex1.m2, ex1.h, ex1.g)
-    forces = (ex1.f1x, ex1.f1y, ex1.f2x, ex1.f2y)
-    return sp.lambdify((*parameters, *state, *forces, ALPHA, BETA), list(plain),
-                       modules="numpy", cse=True)
+    arguments = [symbol for group in CARTESIAN_ARGUMENTS for symbol in group]
+    return sp.lambdify(arguments, list(numeric_cartesian_accelerations()), modules="numpy",
+                       cse=True)
 
 
 def cartesian_accelerations(params, state, forces, alpha=0.0, beta=0.0) -> dict:

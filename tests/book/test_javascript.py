@@ -119,6 +119,32 @@ def test_exercise_1_in_the_browser_is_each_formulation_to_1e9(page, formulation)
         assert _relative(got[:, k], expected[key]) <= RTOL, key
 
 
+def test_approach_2_in_cartesian_coordinates_with_baumgarte_in_the_browser_is_lib_to_1e9(page):
+    n = 200
+    params = {"m1": 10 ** RNG.uniform(-1, 1, n), "m2": 10 ** RNG.uniform(-1, 1, n),
+              "h": RNG.uniform(0.1, 3, n), "g": RNG.uniform(0, 15, n)}
+    # states off the constraint too: the stabilization acts on c and ċ
+    state = {k: RNG.uniform(-3, 3, n) for k in system.CARTESIAN_STATE_KEYS}
+    forces = {"f1": RNG.normal(0, 5, (2, n)), "f2": RNG.normal(0, 5, (2, n))}
+    gains = RNG.uniform(0, 20, (n, 2))
+    keys = ("x1_ddot", "y1_ddot", "x2_ddot", "y2_ddot", "lam")
+    inputs, expected = [], []
+    for i in range(n):
+        p = {k: v[i] for k, v in params.items()}
+        q = {k: v[i] for k, v in state.items()}
+        f = {"f1": forces["f1"][:, i], "f2": forces["f2"][:, i]}
+        result = approach2.cartesian_accelerations(p, q, f, *gains[i])
+        expected.append([result[k] for k in keys])
+        inputs.append([[p[k] for k in system.PARAM_KEYS],
+                       [q[k] for k in system.CARTESIAN_STATE_KEYS],
+                       [*f["f1"], *f["f2"]], list(gains[i])])
+    got = np.array(page.evaluate("cases => cases.map(c => exercise1.approach2_cartesian(...c))",
+                                 inputs))
+    expected = np.array(expected)
+    for k, key in enumerate(keys):
+        assert _relative(got[:, k], expected[:, k]) <= RTOL, key
+
+
 def test_the_modules_are_self_contained_text():
     for source in (javascript.fourbar_module(), javascript.exercise1_module()):
         assert "import " not in source and "fetch(" not in source

@@ -20,4 +20,7 @@ MUTANTS = [
      "              system.PLAIN_ARGUMENTS[10:])",
      "groups = (system.PLAIN_ARGUMENTS[:4], system.PLAIN_ARGUMENTS[10:],\n"
      "              system.PLAIN_ARGUMENTS[4:10])"),
+    ("Baumgarte's gains handed to the printer in the wrong order",
+     "approach2.CARTESIAN_ARGUMENTS,", "(*approach2.CARTESIAN_ARGUMENTS[:3], "
+     "approach2.CARTESIAN_ARGUMENTS[3][::-1]),"),
 ]
