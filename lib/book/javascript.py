@@ -144,8 +144,10 @@ def exercise1_module() -> str:
     ``numeric_accelerations()`` in order (ẍ1, ÿ1, θ̈ first); and ``approach2_cartesian(params,
     state, forces, gains)`` with the Cartesian state (x1, y1, x2, y2 and rates) and Baumgarte's
     gains (α, β), returning [ẍ1, ÿ1, ẍ2, ÿ2, λ] (:func:`lib.exercise1.approach2.
-    numeric_cartesian_accelerations`)."""
+    numeric_cartesian_accelerations`); ``cartesian_state(params, state)``, the coordinate map
+    to the Cartesian state, and ``rod_stretch(params, cartesianState)`` = |q1 − q2| − h."""
     from lib.exercise1 import approach1, approach2, newton_euler, system
+    from lib.symbols import ex1, t, to_plain
 
     groups = (system.PLAIN_ARGUMENTS[:4], system.PLAIN_ARGUMENTS[4:10],
               system.PLAIN_ARGUMENTS[10:])
@@ -154,6 +156,18 @@ def exercise1_module() -> str:
     for name, module in (("approach1", approach1), ("approach2", approach2),
                          ("newton_euler", newton_euler)):
         parts.append(formula_function(name, groups, module.numeric_accelerations()))
+    # where the rod puts particle 2, and its velocity: the coordinate map of Approach 1
+    coordinates = (ex1.x1, ex1.y1, ex1.theta)
+    cartesian = [*ex1.q1, *approach1.coordinate_map(), *ex1.q1.diff(t),
+                 *approach1.velocity_map()]
+    parts.append(formula_function(
+        "cartesian_state", groups[:2], [to_plain(e, coordinates) for e in cartesian],
+        list(system.CARTESIAN_STATE_KEYS)))
+    # how far the rod has stretched, |q1 − q2| − h, from Approach 2's constraint c
+    c = to_plain(approach2.constraint(), (ex1.x1, ex1.y1, ex1.x2, ex1.y2))
+    parts.append(formula_function(
+        "rod_stretch", approach2.CARTESIAN_ARGUMENTS[:2],
+        [sp.sqrt(c + ex1.h**2) - ex1.h], ["stretch"]))
     # Approach 2 as it stands, in its own Cartesian coordinates, with Baumgarte's gains
     parts.append(formula_function("approach2_cartesian", approach2.CARTESIAN_ARGUMENTS,
                                   approach2.numeric_cartesian_accelerations(),

@@ -145,6 +145,28 @@ def test_approach_2_in_cartesian_coordinates_with_baumgarte_in_the_browser_is_li
         assert _relative(got[:, k], expected[:, k]) <= RTOL, key
 
 
+def test_the_coordinate_map_and_the_rod_stretch_in_the_browser_are_lib(page):
+    from lib.exercise1 import simulation
+
+    n = 200
+    params = {"m1": 1.0, "m2": 0.5, "h": RNG.uniform(0.1, 3, n), "g": 9.81}
+    state = {k: RNG.uniform(-3, 3, n) for k in system.STATE_KEYS}
+    expected = system.cartesian_state(params, state)
+    inputs = [[[params["m1"], params["m2"], params["h"][i], params["g"]],
+               [state[k][i] for k in system.STATE_KEYS]] for i in range(n)]
+    got = np.array(page.evaluate("cases => cases.map(c => exercise1.cartesian_state(...c))",
+                                 inputs))
+    for k, key in enumerate(system.CARTESIAN_STATE_KEYS):
+        assert _relative(got[:, k], expected[key]) <= RTOL, key
+    # off the constraint: a stretched rod
+    moved = got + RNG.normal(0, 0.1, got.shape)
+    stretch = page.evaluate("cases => cases.map(c => exercise1.rod_stretch(...c)[0])",
+                            [[inputs[i][0], list(moved[i])] for i in range(n)])
+    for i in range(n):
+        lib_value = simulation.constraint_violation({"h": params["h"][i]}, moved[i:i + 1])[0]
+        assert abs(stretch[i] - lib_value) <= 1e-12 * max(1.0, params["h"][i]), i
+
+
 def test_the_modules_are_self_contained_text():
     for source in (javascript.fourbar_module(), javascript.exercise1_module()):
         assert "import " not in source and "fetch(" not in source
