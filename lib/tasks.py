@@ -44,6 +44,9 @@ VENDOR_PACKAGES = {
     "@jupyter-widgets/html-manager@1.0.15": ("html-manager", [
         "dist/embed-amd.js", "dist/*.woff2", "dist/*.woff", "dist/*.ttf", "dist/*.eot",
         "dist/*.svg", "LICENSE"]),
+    # the front end of the book's explorers (lib/book/explorers/), an AMD module the widget
+    # manager loads by name (book/_static/widgets-offline.js maps the name to this copy)
+    "anywidget@0.11.0": ("anywidget", ["dist/index.js", "LICENSE"]),
 }
 # What a page loads when npm could not fetch the files: the same files from a public CDN, so
 # the book still builds on a machine without Node.js (but then needs the network to render).
@@ -52,6 +55,8 @@ VENDOR_FALLBACK = {
     "requirejs/require.js": "https://cdn.jsdelivr.net/npm/requirejs@2.3.7/require.js",
     "html-manager/dist/embed-amd.js":
         "https://cdn.jsdelivr.net/npm/@jupyter-widgets/html-manager@1.0.15/dist/embed-amd.js",
+    # an AMD module that require.js loads by name: the fallback is a module that loads it
+    "anywidget/dist/index.js": "https://cdn.jsdelivr.net/npm/anywidget@0.11.0/dist/index.js",
 }
 
 
@@ -117,9 +122,11 @@ def vendor() -> Path:
         for relative, url in VENDOR_FALLBACK.items():
             target = VENDOR / relative
             target.parent.mkdir(parents=True, exist_ok=True)
-            target.write_text(
-                "// npm was not available at build time: load the pinned file from its CDN.\n"
-                f"document.write('<script src=\"{url}\"></' + 'script>');\n")
+            load = (f"define([{url!r}], function (module) {{ return module; }});\n"
+                    if relative.startswith("anywidget/") else
+                    f"document.write('<script src=\"{url}\"></' + 'script>');\n")
+            target.write_text("// npm was not available at build time: load the pinned file "
+                              "from its CDN.\n" + load)
         return VENDOR
     with tempfile.TemporaryDirectory() as tmp:
         for package, (folder, keep) in VENDOR_PACKAGES.items():

@@ -153,7 +153,7 @@ def test_animation_page_plays_every_frame_and_stays_under_5_mb(built):
 
 
 
-def test_live_pages_launch_in_jupyterlab_and_say_the_widgets_need_a_kernel(built):
+def test_live_pages_launch_in_jupyterlab_and_say_the_explorers_run_in_the_page(built):
     html, _ = built
     text = page(html, "book/fourbar_motion")
     repository = yaml.safe_load((ROOT / "_config.yml").read_text())["repository"]["url"]
@@ -161,8 +161,9 @@ def test_live_pages_launch_in_jupyterlab_and_say_the_widgets_need_a_kernel(built
     assert (f'href="https://mybinder.org/v2/gh/{slug}/main?urlpath=lab/tree/'
             'book/fourbar_motion.ipynb"') in text
     words = re.sub(r"<[^>]+>", "", text)
-    assert "needs a live kernel" in words and "python3 -m lib.tasks lab" in words
-
+    assert "needs a live kernel" not in words and "with no kernel" in words
+    # the explorers' front end is served by the book itself
+    assert (html / "_static" / "anywidget" / "dist" / "index.js").is_file()
 
 
 def test_the_assignment_page_lists_the_answer_variables_and_runs_its_checks(built):
@@ -198,10 +199,12 @@ def served(built):
 class Visit:
     """One page in a fresh browser tab, with what went wrong while it loaded."""
 
-    def __init__(self, browser, base: str, name: str):
-        self.page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    def __init__(self, browser, base: str, name: str, width: int = 1400):
+        self.page = browser.new_page(viewport={"width": width, "height": 1000})
         self.errors, self.remote, self.missing, self.loaded = [], [], [], []
+        self.warnings = []
         self.page.on("console", lambda m: m.type == "error" and self.errors.append(m.text))
+        self.page.on("console", lambda m: m.type == "warning" and self.warnings.append(m.text))
         self.page.on("pageerror", lambda e: self.errors.append(str(e)))
         self.page.on("response", lambda r: (self.missing if r.status >= 400 else self.loaded)
                      .append(r.url))
@@ -222,25 +225,33 @@ class Visit:
                                   ("missing files", self.missing)) if v}
 
 
-def test_four_bar_page_in_a_browser_widgets_render_animation_plays_no_errors(
+def test_four_bar_page_explorer_computes_offline_and_is_lib_animation_plays_no_errors(
         browser, served, artifacts):
+    from tests.book.explorers.test_fourbar import View, check_physics_at_random_linkages, lib_tau
+    from tests.book.test_javascript import RTOL, _relative
+
     visit = Visit(browser, served, "book/fourbar_motion.html")
     page = visit.page
     try:
-        # The explorer's controls, from the embedded widget state: 11 parameter sliders and the
-        # frame slider, the branch, the pin-force toggle, Play; and its first figure.
-        page.wait_for_function("document.querySelectorAll('.widget-slider').length >= 12",
-                               timeout=30_000)
-        assert page.locator(".widget-slider").count() == 12
-        assert page.locator(".widget-dropdown select").count() == 1
-        assert page.locator(".widget-checkbox input").count() == 1
-        assert page.locator(".widget-play button").count() >= 2
-        assert page.locator(".widget-output img").count() == 1
-        labels = page.locator(".widget-label").all_inner_texts()
-        assert "ω (rad/s)" in labels and "branch" in labels, labels
-        # the widget manager's icon fonts came from the book's own files (not a CDN, not a 404)
-        fonts = [url for url in visit.loaded if re.search(r"\.(woff2?|ttf)$", url)]
-        assert any("/_static/html-manager/dist/" in url for url in fonts), fonts
+        # The explorer, rendered by anywidget from the embedded widget state, no kernel
+        page.wait_for_selector(".pmb-fourbar .pmb-linkage", state="visible", timeout=30_000)
+        assert any("/_static/anywidget/dist/index.js" in url for url in visit.loaded)
+        view = View(page, ".pmb-fourbar")
+        assert view.text("label").startswith("crank-rocker;")
+        # the page's own generated code against lib at 200 random linkages, both branches
+        check_physics_at_random_linkages(view)
+        # dragging a slider changes the figure, and what it shows is lib's
+        before, tau_before = view.coupler(), view.shown()["tau"]
+        view.drag("h", 3.3)
+        shown = view.shown()
+        assert view.coupler() != before and shown["tau"] != tau_before
+        assert _relative(shown["tau"], lib_tau(shown)["tau"]) <= RTOL
+        # an impossible linkage: the message, in place of the figure
+        view.drag("g", 9.0)
+        assert "cannot be assembled at any crank angle" in view.text("message")
+        assert not page.locator(".pmb-fourbar .pmb-figures").is_visible()
+        view.drag("g", 3.0)
+        assert page.locator(".pmb-fourbar .pmb-linkage").is_visible()
         # MathJax typeset the page's math
         assert page.locator("mjx-container").count() > 0
 
@@ -255,10 +266,46 @@ def test_four_bar_page_in_a_browser_widgets_render_animation_plays_no_errors(
         slider = page.locator("input[id^=_anim_slider]")
         assert int(slider.input_value()) > 0
         page.locator(".anim-buttons button[title=Pause]").click()
-        page.locator("img[id^=_anim_img]").scroll_into_view_if_needed()
+        page.locator(".pmb-fourbar").scroll_into_view_if_needed()
         page.screenshot(path=artifacts / "fourbar_motion.png", full_page=True)
 
         assert not visit.problems(), visit.problems()
+        assert visit.warnings == [], visit.warnings
+    finally:
+        page.close()
+
+
+def test_simulation_page_explorer_integrates_offline_and_is_lib(browser, served):
+    from tests.book.explorers.test_exercise1 import check_against_lib
+    from tests.book.explorers.test_fourbar import View
+
+    visit = Visit(browser, served, "book/simulation.html")
+    page = visit.page
+    try:
+        page.wait_for_selector(".pmb-exercise1 .pmb-plot", state="visible", timeout=30_000)
+        view = View(page, ".pmb-exercise1")
+        check_against_lib(view)
+        before = page.locator("polyline[data-name=approach1-1]").get_attribute("points")
+        view.drag("f1x", -4.0)
+        check_against_lib(view)
+        assert page.locator("polyline[data-name=approach1-1]").get_attribute("points") != before
+        assert not visit.problems(), visit.problems()
+        assert visit.warnings == [], visit.warnings
+    finally:
+        page.close()
+
+
+@pytest.mark.parametrize("name", ["book/fourbar_motion.html", "book/simulation.html"])
+def test_explorer_pages_need_no_sideways_scrolling_on_a_phone(browser, served, name, artifacts):
+    visit = Visit(browser, served, name, width=390)
+    page = visit.page
+    try:
+        page.wait_for_selector(".pmb-explorer svg", state="visible", timeout=30_000)
+        page.wait_for_timeout(300)
+        width = page.evaluate("document.scrollingElement.scrollWidth")
+        assert width <= 390, width
+        page.locator(".pmb-explorer").scroll_into_view_if_needed()
+        page.screenshot(path=artifacts / f"{name.split('/')[-1][:-5]}-390.png")
     finally:
         page.close()
 

@@ -5,7 +5,9 @@
   // Module names -> the widget manager served by this book, so its fonts resolve there too.
   var root = document.documentElement.dataset.content_root || "./";
   var dist = root + "_static/html-manager/dist";
-  require.config({paths: {"@jupyter-widgets": dist, "@jupyter-widgets/html-manager/dist": dist}});
+  // anywidget, the explorers' front end (lib/book/explorers/): the served copy, not a CDN.
+  require.config({paths: {"@jupyter-widgets": dist, "@jupyter-widgets/html-manager/dist": dist,
+                          "anywidget": root + "_static/anywidget/dist/index"}});
 
   // MathJax 2's Hub.Queue(["Typeset", Hub, element]) for the widget manager, on MathJax 3.
   function hub() {

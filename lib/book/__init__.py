@@ -8,7 +8,8 @@
 - :mod:`lib.book.fourbar_plots`     the four-bar's drawings and curves over a revolution
 - :mod:`lib.book.animation`         the four-bar in motion, as a self-contained JavaScript
   animation (``FuncAnimation`` → ``to_jshtml``)
-- :mod:`lib.book.widgets`           the live explorers of both exercises (ipywidgets)
+- :mod:`lib.book.explorers`         the explorers of both exercises (anywidget): the physics
+  runs in the browser, in the static page as in JupyterLab
 - :mod:`lib.book.show`              typeset sympy output and ✓ checks in a notebook
 - :mod:`lib.book.javascript`        the physics in JavaScript for the static page, printed from
   lib's sympy results (never typed by hand)

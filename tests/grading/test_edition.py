@@ -89,7 +89,7 @@ print(lib.__file__)
     ("from lib import fourbar\n", "lib.fourbar"),
     ("import lib.grading.fingerprints.exercise1\n", "lib.grading.fingerprints"),
     ("from lib.fourbar.numeric import closure\n", "lib.fourbar.numeric"),
-    ("def f():\n    from lib.book import widgets\n", "lib.book.widgets"),
+    ("def f():\n    from lib.book.explorers import fourbar\n", "lib.book.explorers"),
 ])
 def test_a_reference_module_is_refused_however_it_is_imported(tmp_path, source, refused):
     """A module (not a name inside one) must be shipped, whether it is named in the import,
