@@ -13,7 +13,9 @@ The conventions (geometry, branches, pin-force signs) are stated once, in
 
 Modules:
 
-- :mod:`lib.fourbar.linkage`       the linkage (:class:`FourBar`), its conventions, Grashof
+- :mod:`lib.fourbar.linkage`       the linkage (:class:`FourBar`), its conventions
+- :mod:`lib.fourbar.rotatability`  Grashof's classification and the crank's assembly range, as
+  sympy formulas (one source for lib and the browser)
 - :mod:`lib.fourbar.kinematics`    loop closure, velocity and acceleration ratios, centres of
   mass (symbolic)
 - :mod:`lib.fourbar.lagrange`      energies, generalized inertia, Euler–Lagrange torque,
@@ -49,15 +51,14 @@ from lib.fourbar.linkage import (
     PARAMETERS,
     TOGGLE_TOLERANCE,
     FourBar,
-    GrashofResult,
-    grashof,
 )
 from lib.fourbar.newton_euler import newton_euler_equations
 from lib.fourbar.numeric import METHODS, closure, generalized_dynamics, inverse_dynamics
+from lib.fourbar.rotatability import GRASHOF_LABELS, GrashofResult, grashof
 
 __all__ = [
-    "ASSEMBLY_TOLERANCE", "BRANCHES", "DDPHI", "DDPSI", "DPHI", "DPSI", "LAMBDA", "METHODS",
-    "PARAMETERS", "TOGGLE_TOLERANCE",
+    "ASSEMBLY_TOLERANCE", "BRANCHES", "DDPHI", "DDPSI", "DPHI", "DPSI", "GRASHOF_LABELS",
+    "LAMBDA", "METHODS", "PARAMETERS", "TOGGLE_TOLERANCE",
     "FourBar", "GrashofResult", "acceleration_ratios", "centres_of_mass", "closure",
     "constrained_lagrange_equations", "euler_lagrange_torque", "generalized_dynamics",
     "generalized_inertia", "grashof", "inverse_dynamics", "kinetic_energy", "loop_closure",

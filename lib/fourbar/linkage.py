@@ -1,4 +1,4 @@
-"""The four-bar linkage of exercise 2: the model, its conventions and its Grashof class.
+"""The four-bar linkage of exercise 2: the model and its conventions.
 
 Geometry and conventions (those of the homework's Fig. 2, stated once for every chapter and
 every module of :mod:`lib.fourbar`):
@@ -21,8 +21,9 @@ every module of :mod:`lib.fourbar`):
 - Primes are derivatives with respect to θ along the closure: φ' = dφ/dθ, ψ'' = d²ψ/dθ², so
   φ̇ = φ' θ̇ and φ̈ = φ' θ̈ + φ'' θ̇².
 
-This module holds the linkage itself (:class:`FourBar`, the model's symbols and tolerances) and
-:func:`grashof`. The **symbolic** functions, one per named equation, derive the results in the
+This module holds the linkage itself (:class:`FourBar`, the model's symbols and tolerances);
+Grashof's classification and the crank's assembly range are in :mod:`lib.fourbar.rotatability`.
+The **symbolic** functions, one per named equation, derive the results in the
 symbols of :mod:`lib.symbols` (functions of time θ(t), φ(t), ψ(t)): :mod:`lib.fourbar.kinematics`
 (:func:`~lib.fourbar.kinematics.loop_closure`, the velocity and acceleration ratios, the centres
 of mass), :mod:`lib.fourbar.lagrange` (the energies, the generalized inertia, the Euler–Lagrange
@@ -32,10 +33,8 @@ torque and the constrained Lagrange equations) and :mod:`lib.fourbar.newton_eule
 the symbolic result, so what a chapter prints and what it computes cannot disagree.
 
 >>> lb = FourBar(a=1.0, h=3.0, b=2.5, g=3.0, m1=1.0, m2=2.0, m3=1.5)
->>> grashof(lb).label
-'crank-rocker'
->>> grashof(lb).full_revolution
-True
+>>> lb.values[:4]
+(1.0, 3.0, 2.5, 3.0)
 """
 
 from __future__ import annotations
@@ -56,8 +55,6 @@ __all__ = [
     "PARAMETERS",
     "TOGGLE_TOLERANCE",
     "FourBar",
-    "GrashofResult",
-    "grashof",
     "require_fourbar",
 ]
 
@@ -164,100 +161,6 @@ def _real(value, name: str, meaning: str, kind: str) -> float:
     if (kind in ("length", "mass") and number <= 0) or (kind == "inertia" and number < 0):
         raise ValueError(message)
     return number
-
-
-# =========================================================================== Grashof
-@dataclass(frozen=True)
-class GrashofResult:
-    """What kind of four-bar a linkage is, and where its crank angle can go.
-
-    - ``label``: ``"crank-rocker"`` (the crank a is the shortest link: θ turns fully, the rocker
-      oscillates), ``"double-crank"`` (the ground is the shortest), ``"double-rocker"`` (the
-      coupler is the shortest: the coupler turns fully, crank and rocker oscillate),
-      ``"rocker-crank"`` (the rocker is the shortest: the rocker turns fully, the driven crank
-      θ only oscillates), ``"change-point"`` (s + l = p + q: the links can fold flat, where
-      the branches meet) or ``"non-Grashof (triple rocker)"`` (s + l > p + q: no link turns
-      fully relative to another).
-    - ``theta_range``: the θ intervals (lo, hi), in radians, where the linkage assembles:
-      ``((-π, π),)`` for a full revolution; an interval through π is given as
-      (lo, 2π − lo). Their ends are the toggle positions, where |AC| = h + b or |h − b|.
-    - ``grashof``: s + l ≤ p + q (s, l the shortest and longest length, p, q the others);
-      ``shortest``: which link is the shortest ("crank", "coupler", "rocker", "ground").
-    """
-
-    label: str
-    theta_range: tuple[tuple[float, float], ...]
-    grashof: bool
-    shortest: str
-    s_plus_l: float
-    p_plus_q: float
-
-    @property
-    def full_revolution(self) -> bool:
-        """True when the crank can turn all the way round."""
-        return self.theta_range == ((-math.pi, math.pi),)
-
-    def contains(self, theta) -> np.ndarray:
-        """Whether each crank angle lies in :attr:`theta_range` (angles taken modulo 2π)."""
-        theta = np.asarray(theta, dtype=float)
-        inside = np.zeros(theta.shape, dtype=bool)
-        for lo, hi in self.theta_range:
-            shifted = lo + np.mod(theta - lo, 2 * np.pi)
-            inside |= shifted <= hi + 1e-12
-        return inside
-
-    def describe(self) -> str:
-        """The assembly range as text, e.g. ``θ ∈ [-1.2, 1.2] rad``."""
-        if self.full_revolution:
-            return "every θ (a full revolution)"
-        return " ∪ ".join(f"[{lo:.9g}, {hi:.9g}]" for lo, hi in self.theta_range) + " rad"
-
-
-def grashof(lb: FourBar) -> GrashofResult:
-    """Grashof class of the linkage and the crank angles θ where it assembles.
-
-    The linkage closes at θ when the diagonal |AC| = √(a² + g² − 2 a g cos θ) lies in
-    [|h − b|, h + b], that is when cos θ lies between (a² + g² − (h + b)²)/(2 a g) and
-    (a² + g² − (h − b)²)/(2 a g).
-
-    >>> grashof(FourBar(1.0, 3.0, 2.5, 3.0, 1, 1, 1)).label
-    'crank-rocker'
-    >>> r = grashof(FourBar(2.0, 2.0, 2.0, 3.5, 1, 1, 1))
-    >>> r.label, [round(x, 4) for x in r.theta_range[0]]
-    ('non-Grashof (triple rocker)', [-1.5529, 1.5529])
-    """
-    lengths = {"crank": require_fourbar(lb).a, "coupler": lb.h, "rocker": lb.b, "ground": lb.g}
-    ordered = sorted(lengths.values())
-    s_plus_l, p_plus_q = ordered[0] + ordered[3], ordered[1] + ordered[2]
-    shortest = min(lengths, key=lengths.get)
-    change_point = abs(s_plus_l - p_plus_q) <= 1e-12 * (s_plus_l + p_plus_q)
-    if change_point:
-        label = "change-point"
-    elif s_plus_l > p_plus_q:
-        label = "non-Grashof (triple rocker)"
-    else:
-        label = {"crank": "crank-rocker", "ground": "double-crank", "coupler": "double-rocker",
-                 "rocker": "rocker-crank"}[shortest]
-    return GrashofResult(label, _theta_range(lb), change_point or s_plus_l < p_plus_q,
-                         shortest, s_plus_l, p_plus_q)
-
-
-def _theta_range(lb: FourBar) -> tuple[tuple[float, float], ...]:
-    two_ag = 2 * lb.a * lb.g
-    c_lo = (lb.a**2 + lb.g**2 - (lb.h + lb.b) ** 2) / two_ag  # |AC| = h + b
-    c_hi = (lb.a**2 + lb.g**2 - (lb.h - lb.b) ** 2) / two_ag  # |AC| = |h − b|
-    eps = 1e-12
-    reaches_pi, reaches_zero = c_lo <= -1 + eps, c_hi >= 1 - eps
-    theta_1 = math.acos(min(max(c_hi, -1.0), 1.0))  # where |AC| = |h − b|
-    theta_2 = math.acos(min(max(c_lo, -1.0), 1.0))  # where |AC| = h + b
-    if reaches_pi and reaches_zero:
-        return ((-math.pi, math.pi),)
-    if reaches_pi:  # cos θ ≤ c_hi: one interval through π
-        return ((theta_1, 2 * math.pi - theta_1),)
-    if reaches_zero:  # cos θ ≥ c_lo: one interval through 0
-        return ((-theta_2, theta_2),)
-    return ((-theta_2, -theta_1), (theta_1, theta_2))
-
 
 
 def require_fourbar(lb) -> FourBar:

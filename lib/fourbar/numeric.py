@@ -40,10 +40,21 @@ from lib.fourbar.linkage import (
     PARAMETERS,
     TOGGLE_TOLERANCE,
     FourBar,
-    grashof,
     require_fourbar,
 )
 from lib.fourbar.newton_euler import PIN_UNKNOWNS, newton_euler_equations, pin_wrenches
+from lib.fourbar.rotatability import (
+    COSINES,
+    KAPPA,
+    LENGTHS,
+    SUMS,
+    crank_range,
+    grashof,
+    grashof_class,
+    grashof_sums,
+    shortest_link,
+    toggle_cosine,
+)
 from lib.symbols import fourbar as S
 from lib.symbols import t, to_plain
 
@@ -53,6 +64,7 @@ __all__ = [
     "Formula",
     "clear_caches",
     "closure",
+    "evaluator",
     "formula",
     "formulas",
     "generalized_dynamics",
@@ -103,10 +115,6 @@ def _numeric(expr):
     return expr
 
 
-def _lambdify(args, exprs):
-    return sp.lambdify(args, list(exprs), modules="numpy", cse=True)
-
-
 #: The branch sign σ: +1 on the open branch, −1 on the crossed one.
 SIGMA = sp.Symbol("sigma", real=True)
 
@@ -115,17 +123,20 @@ SIGMA = sp.Symbol("sigma", real=True)
 class Formula:
     """One numeric formula as the numeric functions evaluate it: sympy ``expressions`` in the
     symbols of ``arguments`` (a tuple of groups: the unit vectors, the rates, the parameters,
-    …), named by ``outputs``. :mod:`lib.fourbar.numeric` lambdifies each once; the book's
-    browser code (:mod:`lib.book.javascript`) is printed from the same objects, so the two
-    cannot disagree."""
+    …), named by ``outputs``. :mod:`lib.fourbar.numeric` lambdifies each once, for ``modules``
+    (``"numpy"``: arrays of crank states; ``"math"``: the per-linkage formulas, on Python floats);
+    the book's browser code (:mod:`lib.book.javascript`) is printed from the same objects, so
+    the two cannot disagree."""
 
     name: str
     arguments: tuple
     expressions: tuple
     outputs: tuple
+    modules: str = "numpy"
 
     def lambdified(self):
-        return _lambdify(list(self.arguments), self.expressions)
+        return sp.lambdify(list(self.arguments), list(self.expressions), modules=self.modules,
+                           cse=True)
 
 
 def _closure_formula() -> Formula:
@@ -172,6 +183,22 @@ def _kinematic_formulas() -> list[Formula]:
     ]
 
 
+def _grashof_formulas() -> list[Formula]:
+    """Per linkage, on Python floats, one formula per equation of
+    :mod:`lib.fourbar.rotatability`: Grashof's sums and the shortest link, the cosine at a
+    toggle (κ = ±1), the class, the assembly range. Chained rather than one formula, so that
+    each comparison reads the very numbers it is written in (s + l, not its terms re-added)."""
+    return [
+        Formula("grashof_sums", (LENGTHS,), (*grashof_sums(), shortest_link()),
+                ("s_plus_l", "p_plus_q", "shortest"), "math"),
+        Formula("toggle_cosine", (LENGTHS, (KAPPA,)), (toggle_cosine(),), ("cos_theta",),
+                "math"),
+        Formula("grashof_class", (SUMS,), grashof_class(), ("code", "grashof"), "math"),
+        Formula("crank_range", (COSINES,), crank_range(), ("n", "lo1", "hi1", "lo2", "hi2"),
+                "math"),
+    ]
+
+
 # Formulas come in groups derived together; a group is derived on the first use of one of its
 # formulas (the constrained Lagrange equations are not derived for a Newton–Euler torque).
 _GROUPS = {
@@ -179,13 +206,14 @@ _GROUPS = {
     "newton_euler": ("geometry", "newton_euler_rhs", "newton_euler_solution"),
     "lagrange": ("euler_lagrange", "constrained_rest", "constrained_solution",
                  "generalized_dynamics"),
+    "grashof": ("grashof_sums", "toggle_cosine", "grashof_class", "crank_range"),
 }
 
 
 @functools.cache
 def _group(name: str) -> dict[str, Formula]:
     build = {"kinematics": _kinematic_formulas, "newton_euler": _newton_euler_formulas,
-             "lagrange": _lagrange_formulas}[name]
+             "lagrange": _lagrange_formulas, "grashof": _grashof_formulas}[name]
     return {f.name: f for f in build()}
 
 
@@ -216,7 +244,11 @@ def formulas() -> dict[str, Formula]:
     - ``newton_euler_rhs`` and ``newton_euler_solution``: the 9×9 system's right side β and its
       solution x = A⁻¹β = (F_O, F_A, F_B, F_C, τ);
     - ``euler_lagrange``: τ; ``constrained_rest``, ``constrained_solution``: τ and λ;
-    - ``generalized_dynamics``: M, M', V'.
+    - ``generalized_dynamics``: M, M', V';
+    - per linkage (:func:`grashof`): ``grashof_sums``: the lengths → s + l, p + q and the
+      shortest link; ``toggle_cosine``: the lengths, κ → cos θ where |AC| = h + κ b;
+      ``grashof_class``: s + l, p + q, the shortest → the class code and Grashof or not;
+      ``crank_range``: the toggle cosines → the θ intervals (n, lo1, hi1, lo2, hi2).
 
     >>> list(formulas())[:3]
     ['assembly', 'closure', 'toggle']
@@ -283,6 +315,17 @@ def _solve_linear(matrix, rhs_symbols, unknowns):
 @functools.cache
 def _f(name: str):
     return formula(name).lambdified()
+
+
+def evaluator(name: str):
+    """The lambdified function of :func:`formula` ``(name)``, made once and cached (what every
+    numeric function evaluates; :func:`clear_caches` forgets it). It takes the formula's
+    argument groups as sequences and returns its outputs as a list.
+
+    >>> evaluator("toggle_cosine")((1.0, 3.0, 2.5, 3.0), (1.0,))
+    [-3.375]
+    """
+    return _f(name)
 
 
 def _broadcast(values, shape):

@@ -1,7 +1,8 @@
 """lib/book/javascript.py: the JavaScript the static book computes with, evaluated in headless
 Chromium (no network, no kernel), agrees with lib — the four-bar's τ, angles, rates and pin
-forces with lib.fourbar.inverse_dynamics at random linkages and states on both branches, and
-exercise 1's accelerations with each formulation's own numeric interface — to 1e-9."""
+forces with lib.fourbar.inverse_dynamics at random linkages and states on both branches,
+Grashof's labels and the crank's assembly ranges with lib.fourbar.grashof (the ranges to 1e-12),
+and exercise 1's accelerations with each formulation's own numeric interface — to 1e-9."""
 
 import json
 import math
@@ -12,6 +13,8 @@ import pytest
 from lib import fourbar
 from lib.book import javascript
 from lib.exercise1 import approach1, approach2, newton_euler, system
+from lib.fourbar import rotatability
+from tests.fourbar.reference import grashof_linkages
 
 RTOL = 1e-9
 RNG = np.random.default_rng(20261217)
@@ -99,6 +102,29 @@ def test_where_the_linkage_cannot_close_or_toggles_the_browser_says_so(page):
         fourbar.inverse_dynamics(toggling, 0.0, 1.0, 0.0)
     assert page.evaluate("p => fourbar.crankState(p, 0, 1).toggle", list(toggling.values))
     assert page.evaluate("p => fourbar.crankState(p, 0.5, 1).toggle", list(lb.values)) is False
+
+
+def test_grashof_in_the_browser_is_lib_at_600_linkages_of_every_kind(page):
+    """The label, the full revolution, Grashof or not and the shortest link equal lib's; the θ
+    ranges to 1e-12 — at linkages of every class, with exact and near change points and ranges
+    that touch 0 or π (tests/fourbar/reference.py grashof_linkages)."""
+    assert page.evaluate("[fourbar.GRASHOF_LABELS, fourbar.LINKS]") == [
+        list(rotatability.GRASHOF_LABELS), list(rotatability.LINKS)]
+    linkages = grashof_linkages(600, np.random.default_rng(20261219))
+    got = page.evaluate("cases => cases.map(p => fourbar.grashof(p))",
+                        [list(lb.values) for lb in linkages])
+    worst, labels = 0.0, set()
+    for lb, row in zip(linkages, got, strict=True):
+        expected = fourbar.grashof(lb)
+        assert (row["label"], row["fullRevolution"], row["grashof"], row["shortest"]) == (
+            expected.label, expected.full_revolution, expected.grashof, expected.shortest), (
+            lb.values[:4], row, expected)
+        assert len(row["ranges"]) == len(expected.theta_range), (lb.values[:4], row, expected)
+        worst = max(worst, float(np.max(np.abs(np.subtract(row["ranges"],
+                                                           expected.theta_range)))))
+        labels.add(expected.label)
+    assert worst <= 1e-12, worst
+    assert labels == set(rotatability.GRASHOF_LABELS)
 
 
 @pytest.mark.parametrize("formulation", [approach1, approach2, newton_euler],

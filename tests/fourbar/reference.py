@@ -154,3 +154,41 @@ def plain_at(expr, lb, theta, thd, thdd, branch="open"):
     plain = to_plain(sp.sympify(expr), (S.theta, S.phi, S.psi))
     subs = {sp.Symbol(k, real=True): v for k, v in values.items()} | lb.substitutions()
     return plain.xreplace(subs), r
+
+
+def grashof_linkages(n, rng):
+    """n linkages (lengths only, unit masses) for the Grashof tests, of every kind: random
+    lengths (mostly Grashof proper, some non-Grashof), lengths on a grid of quarters (exact in
+    binary: ties between lengths, exact change points s + l = p + q, toggle cosines of exactly
+    ±1, so that a range touches 0 or π), change points built exactly with each link the
+    shortest, sums off by 1e-13 and 1e-11 relative (inside and outside the change-point
+    tolerance) and toggle cosines 1e-13 and 1e-11 inside ±1 (either side of the 1e-12 slack)."""
+    found = []
+    while len(found) < n:
+        kind = rng.integers(6)
+        if kind == 0:
+            lengths = rng.uniform(0.3, 3.0, 4)
+        elif kind == 1:
+            lengths = rng.integers(1, 17, 4) / 4
+        elif kind == 2:  # s + l = p + q exactly, the shortest at a random place
+            s, p, q = np.sort(rng.integers(1, 13, 3) / 4)
+            lengths = rng.permutation([s, p, q, p + q - s])
+        elif kind == 3:  # s + l = (p + q)(1 ± 1e-13 or 1e-11)
+            s, p, q = np.sort(rng.uniform(0.3, 3.0, 3))
+            off = rng.choice([1e-13, -1e-13, 1e-11, -1e-11])
+            lengths = rng.permutation([s, p, q, (p + q) * (1 + off) - s])
+        elif kind == 4:  # a toggle cosine exactly ±1: |a − g| = |h − b| or a + g = h + b
+            a, g, h = rng.integers(1, 13, 3) / 4
+            b = rng.choice([h + abs(a - g), h - abs(a - g), a + g - h])
+            lengths = [a, h, b, g]
+        else:  # a toggle cosine just inside ±1: (a² + g² − d²)/(2ag) = ±(1 − δ)
+            a, g, h = rng.uniform(0.3, 3.0, 3)
+            c = rng.choice([-1, 1]) * (1 - rng.choice([1e-13, 1e-11]))
+            d = math.sqrt(a * a + g * g - 2 * a * g * c)
+            b = rng.choice([h + d, h - d, d - h])  # |h − b| = d or h + b = d
+            lengths = [a, h, b, g]
+        try:
+            found.append(fb.FourBar(*(float(x) for x in lengths), 1.0, 1.0, 1.0))
+        except ValueError:  # a length ≤ 0, or one link longer than the other three
+            continue
+    return found

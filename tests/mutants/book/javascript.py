@@ -23,4 +23,14 @@ MUTANTS = [
     ("Baumgarte's gains handed to the printer in the wrong order",
      "approach2.CARTESIAN_ARGUMENTS,", "(*approach2.CARTESIAN_ARGUMENTS[:3], "
      "approach2.CARTESIAN_ARGUMENTS[3][::-1]),"),
+    ("Grashof's folded toggle taken at the stretched one",
+     "toggle_cosine(lengths, [-1]);", "toggle_cosine(lengths, [1]);"),
+    ("the browser's second θ interval dropped",
+     "n === 1 ? [[lo1, hi1]] : [[lo1, hi1], [lo2, hi2]]", "[[lo1, hi1]]"),
+    ("a range through 0 or π taken for a full revolution",
+     "fullRevolution: n === 1 && lo1 === -Math.PI && hi1 === Math.PI",
+     "fullRevolution: n === 1"),
+    ("Grashof's labels exported in another order than the codes'",
+     "json.dumps(GRASHOF_LABELS, ensure_ascii=False)",
+     "json.dumps(sorted(GRASHOF_LABELS), ensure_ascii=False)"),
 ]

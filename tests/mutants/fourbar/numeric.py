@@ -1,11 +1,12 @@
 """Planted mistakes for lib/fourbar/numeric.py (see tests/mutation_check.py).
 
-The closure formula and its checks (branches, assembly, toggles) and the rates formula built
-from the ratios: tests/fourbar/test_numeric.py must catch each one.
+The closure formula and its checks (branches, assembly, toggles), the rates formula built
+from the ratios and the registration of Grashof's formulas: tests/fourbar/test_numeric.py and
+tests/fourbar/test_rotatability.py must catch each one.
 """
 
 MODULE = "lib/fourbar/numeric.py"
-TESTS = ["tests/fourbar/test_numeric.py"]
+TESTS = ["tests/fourbar/test_numeric.py", "tests/fourbar/test_rotatability.py"]
 MUTANTS = [
     ("open and crossed branches swapped",
      'return 1.0 if branch == "open" else -1.0', 'return -1.0 if branch == "open" else 1.0'),
@@ -19,4 +20,8 @@ MUTANTS = [
      "bad = d > hi + slack"),
     ("the closure's branch sign flipped in the sympy formula",
      "hx = (along * ux - SIGMA * across * uy) / d", "hx = (along * ux + SIGMA * across * uy) / d"),
+    ("the assembly range's cosines registered in the wrong order",
+     'Formula("crank_range", (COSINES,)', 'Formula("crank_range", (COSINES[::-1],)'),
+    ("Grashof's sums registered as (p + q, s + l)",
+     "(*grashof_sums(), shortest_link())", "(*grashof_sums()[::-1], shortest_link())"),
 ]
