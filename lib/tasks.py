@@ -148,10 +148,43 @@ def vendor() -> Path:
     return VENDOR
 
 
+def lib_fingerprint(root: Path = ROOT) -> str:
+    """A hash of every file under lib/ (code, scripts, styles, data): what the pages' outputs
+    are computed from, besides the notebooks themselves."""
+    import hashlib
+
+    digest = hashlib.sha256()
+    for path in sorted((root / "lib").rglob("*")):
+        if path.is_file() and "__pycache__" not in path.parts:
+            digest.update(str(path.relative_to(root)).encode() + b"\0" + path.read_bytes())
+    return digest.hexdigest()
+
+
+def forget_stale_outputs(build: Path = ROOT / "_build", root: Path = ROOT) -> bool:
+    """Jupyter Book reuses a notebook's cached outputs (jupyter-cache) and Sphinx its parsed
+    pages (.doctrees) while the notebook is unchanged; but the outputs also come from lib/
+    (equations, figures, the explorers' scripts). When lib/ has changed since they were made,
+    drop both, so that every notebook runs again. Returns whether they were dropped."""
+    import shutil
+
+    stamp, fingerprint = build / ".lib-fingerprint", lib_fingerprint(root)
+    cache = build / ".jupyter_cache"
+    # a cache without a stamp was filled from a lib/ nobody recorded: stale too
+    stale = stamp.read_text() != fingerprint if stamp.exists() else cache.exists()
+    if stale:
+        shutil.rmtree(cache, ignore_errors=True)
+        shutil.rmtree(build / ".doctrees", ignore_errors=True)
+    build.mkdir(parents=True, exist_ok=True)
+    stamp.write_text(fingerprint)
+    return stale
+
+
 def book(_args) -> int:
     """Build the HTML book; any notebook error or Sphinx warning fails the build."""
     setup()
     vendor()
+    if forget_stale_outputs():
+        print("lib/ changed since the last build: every notebook runs again.", flush=True)
     status = _run([_bin("jupyter-book"), *BUILD_COMMAND])
     if status == 0:
         print(f"\nThe book is at {ROOT / '_build' / 'html' / 'index.html'}")

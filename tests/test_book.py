@@ -220,6 +220,14 @@ class Visit:
         self.page.goto(base + name, wait_until="networkidle")
         self.page.wait_for_timeout(300)  # scripts that run after the load event
 
+    # The one warning the page logs: the widget manager's JSON-schema validator (ajv, in
+    # @jupyter-widgets/html-manager 1.0.15) about its own schema of the embedded widget state,
+    # before any widget renders. The explorers themselves must log none.
+    MANAGER_WARNING = "strict mode: use allowUnionTypes to allow union type keyword"
+
+    def widget_warnings(self) -> list:
+        return [w for w in self.warnings if not w.startswith(self.MANAGER_WARNING)]
+
     def problems(self) -> dict:
         return {k: v for k, v in (("console errors", self.errors), ("remote requests", self.remote),
                                   ("missing files", self.missing)) if v}
@@ -254,6 +262,8 @@ def test_four_bar_page_explorer_computes_offline_and_is_lib_animation_plays_no_e
         assert page.locator(".pmb-fourbar .pmb-linkage").is_visible()
         # MathJax typeset the page's math
         assert page.locator("mjx-container").count() > 0
+        # the explorer fits the desktop column: nothing wider than the article, nothing clipped
+        assert _fits_its_column(page, ".pmb-fourbar")
 
         # The static animation: pressing its Play button moves to other frames.
         image = page.locator("img[id^=_anim_img]")
@@ -270,7 +280,7 @@ def test_four_bar_page_explorer_computes_offline_and_is_lib_animation_plays_no_e
         page.screenshot(path=artifacts / "fourbar_motion.png", full_page=True)
 
         assert not visit.problems(), visit.problems()
-        assert visit.warnings == [], visit.warnings
+        assert visit.widget_warnings() == [], visit.warnings
     finally:
         page.close()
 
@@ -287,12 +297,30 @@ def test_simulation_page_explorer_integrates_offline_and_is_lib(browser, served)
         check_against_lib(view)
         before = page.locator("polyline[data-name=approach1-1]").get_attribute("points")
         view.drag("f1x", -4.0)
-        check_against_lib(view)
+        check_against_lib(view, {"f1x": -4.0})
         assert page.locator("polyline[data-name=approach1-1]").get_attribute("points") != before
+        assert _fits_its_column(page, ".pmb-exercise1")
         assert not visit.problems(), visit.problems()
-        assert visit.warnings == [], visit.warnings
+        assert visit.widget_warnings() == [], visit.warnings
     finally:
         page.close()
+
+
+def _fits_its_column(page, selector) -> bool:
+    """The explorer's box and every element in it end inside the page's article column, and
+    no HTML element in it overflows its own box (text clipped or spilling into the next
+    control; inside an SVG only the boxes count)."""
+    bad = page.evaluate("""selector => {
+        const explorer = document.querySelector(selector);
+        const column = explorer.closest("article") || document.body;
+        const right = column.getBoundingClientRect().right + 0.5;
+        return [explorer, ...explorer.querySelectorAll("*")].filter(e =>
+            e.getBoundingClientRect().right > right ||
+            (!e.ownerSVGElement && e.scrollWidth > e.clientWidth + 1 && e.clientWidth > 0))
+          .map(e => e.outerHTML.slice(0, 120));
+    }""", selector)
+    assert bad == [], bad
+    return True
 
 
 @pytest.mark.parametrize("name", ["book/fourbar_motion.html", "book/simulation.html"])
@@ -304,6 +332,7 @@ def test_explorer_pages_need_no_sideways_scrolling_on_a_phone(browser, served, n
         page.wait_for_timeout(300)
         width = page.evaluate("document.scrollingElement.scrollWidth")
         assert width <= 390, width
+        assert _fits_its_column(page, ".pmb-explorer")
         page.locator(".pmb-explorer").scroll_into_view_if_needed()
         page.screenshot(path=artifacts / f"{name.split('/')[-1][:-5]}-390.png")
     finally:

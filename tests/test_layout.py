@@ -169,7 +169,8 @@ def stray_tests(root: Path) -> list[str]:
 
 
 def misplaced_mutants(root: Path) -> list[str]:
-    """Files of planted mistakes not at tests/mutants/<the module's path under lib/>."""
+    """Files of planted mistakes not at tests/mutants/<the module's path under lib/> (for a
+    hand-written script, lib/<path>/<name>.js: tests/mutants/<path>/<name>_js.py)."""
     bad = []
     folder = root / "tests" / "mutants"
     for path in sorted(folder.rglob("*.py")):
@@ -179,6 +180,8 @@ def misplaced_mutants(root: Path) -> list[str]:
                        and any(getattr(t, "id", None) == "MODULE" for t in node.targets)
                        and isinstance(node.value, ast.Constant)), None)
         expected = "lib/" + str(path.relative_to(folder))
+        if path.stem.endswith("_js"):  # the planted mistakes of a hand-written script
+            expected = expected.removesuffix("_js.py") + ".js"
         if module != expected:
             bad.append(f"{path.relative_to(root)} mutates {module}, not {expected}")
     return bad

@@ -30,6 +30,8 @@ from lib.fourbar.kinematics import (
     DPHI,
     DPSI,
     acceleration_ratios,
+    centres_of_mass,
+    points,
     velocity_ratios,
 )
 from lib.fourbar.lagrange import LAMBDA, constrained_lagrange_equations, euler_lagrange_torque
@@ -180,7 +182,20 @@ def _kinematic_formulas() -> list[Formula]:
         Formula("rates", (tuple(_RATIO_ARGS), (w, wd)),
                 (r1 * w, r2 * w, r1 * wd + r11 * w**2, r2 * wd + r22 * w**2),
                 ("phi_dot", "psi_dot", "phi_ddot", "psi_ddot")),
+        _positions_formula(),
     ]
+
+
+def _positions_formula() -> Formula:
+    """The pins A and B (B as the coupler's end) and the three centres of mass, from
+    :func:`lib.fourbar.kinematics.points` and :func:`~lib.fourbar.kinematics.centres_of_mass`:
+    what a drawing of the linkage needs (O and C are fixed)."""
+    P = points()
+    vectors = (P["A"], P["B2"], *centres_of_mass())
+    names = ("A", "B", "G1", "G2", "G3")
+    return Formula("positions", (_UNIT, PARAMETERS),
+                   tuple(_numeric(v[k]) for v in vectors for k in (0, 1)),
+                   tuple(f"{n}_{axis}" for n in names for axis in "xy"))
 
 
 def _grashof_formulas() -> list[Formula]:
@@ -202,8 +217,10 @@ def _grashof_formulas() -> list[Formula]:
 # Formulas come in groups derived together; a group is derived on the first use of one of its
 # formulas (the constrained Lagrange equations are not derived for a Newton–Euler torque).
 _GROUPS = {
-    "kinematics": ("assembly", "closure", "toggle", "ratios", "ratios_second", "rates"),
-    "newton_euler": ("geometry", "newton_euler_rhs", "newton_euler_solution"),
+    "kinematics": ("assembly", "closure", "toggle", "ratios", "ratios_second", "rates",
+                   "positions"),
+    "newton_euler": ("geometry", "newton_euler_rhs", "newton_euler_solution",
+                     "pin_force_magnitudes"),
     "lagrange": ("euler_lagrange", "constrained_rest", "constrained_solution",
                  "generalized_dynamics"),
     "grashof": ("grashof_sums", "toggle_cosine", "grashof_class", "crank_range"),
@@ -240,9 +257,12 @@ def formulas() -> dict[str, Formula]:
     - ``toggle``: the unit vectors → sin(θ + φ − ψ) (zero at a toggle);
     - ``ratios``: unit vectors, parameters → φ', ψ'; ``ratios_second`` → φ'', ψ'';
     - ``rates``: the ratios, θ̇, θ̈ → φ̇, ψ̇, φ̈, ψ̈ (the chain rule along the closure);
+    - ``positions``: the unit vectors, parameters → the pins A, B and the centres of mass
+      G1, G2, G3 (what a drawing needs);
     - ``geometry``: the link vectors a e(θ), h e(θ + φ), b e(ψ);
     - ``newton_euler_rhs`` and ``newton_euler_solution``: the 9×9 system's right side β and its
-      solution x = A⁻¹β = (F_O, F_A, F_B, F_C, τ);
+      solution x = A⁻¹β = (F_O, F_A, F_B, F_C, τ); ``pin_force_magnitudes``: the pin forces'
+      components → |F_O|, |F_A|, |F_B|, |F_C|;
     - ``euler_lagrange``: τ; ``constrained_rest``, ``constrained_solution``: τ and λ;
     - ``generalized_dynamics``: M, M', V';
     - per linkage (:func:`grashof`): ``grashof_sums``: the lengths → s + l, p + q and the
@@ -278,6 +298,10 @@ def _newton_euler_formulas() -> list[Formula]:
                 tuple(_numeric(e) for e in ne["b"]), tuple(map(str, beta))),
         Formula("newton_euler_solution", (geometry, beta, PARAMETERS), tuple(x),
                 tuple(map(str, PIN_UNKNOWNS))),
+        Formula("pin_force_magnitudes", (PIN_UNKNOWNS[:8],),
+                tuple(sp.sqrt(PIN_UNKNOWNS[k] ** 2 + PIN_UNKNOWNS[k + 1] ** 2)
+                      for k in range(0, 8, 2)),
+                tuple(f"|F_{pin}|" for pin in "OABC")),
     ]
 
 

@@ -200,6 +200,28 @@ def test_clear_caches_then_the_same_numbers():
         assert np.array_equal(old, new)
 
 
+def test_the_drawing_formulas_are_the_linkage_s_points_and_the_forces_norms():
+    """``positions`` (what a drawing of the linkage needs) against the pins written out here,
+    from the closure's angles; ``pin_force_magnitudes`` against numpy's norm."""
+    rng = np.random.default_rng(5)
+    lb = fb.FourBar(1.0, 3.0, 2.5, 3.0, 1.0, 2.0, 1.5)
+    positions = numeric.formula("positions").lambdified()
+    for branch in fb.BRANCHES:
+        for theta in rng.uniform(-math.pi, math.pi, 20):
+            phi, psi = (float(v) for v in fb.closure(lb, theta, branch))
+            e = lambda angle: np.array([math.cos(angle), math.sin(angle)])  # noqa: E731
+            A = lb.a * e(theta)
+            B = A + lb.h * e(theta + phi)
+            C = np.array([lb.g, 0.0])
+            unit = [*e(theta), *e(theta + phi), *e(psi)]
+            got = np.array(positions(unit, lb.values), dtype=float)
+            wanted = np.concatenate([A, B, A / 2, (A + B) / 2, (C + B) / 2])
+            assert np.allclose(got, wanted, rtol=0, atol=1e-12), (branch, theta)
+    magnitudes = numeric.formula("pin_force_magnitudes").lambdified()
+    forces = rng.normal(0, 10, 8)
+    assert np.allclose(magnitudes(forces), np.hypot(forces[0::2], forces[1::2]), rtol=1e-15)
+
+
 def test_docstring_examples():
     result = doctest.testmod(numeric, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.failed == 0 and result.attempted > 0

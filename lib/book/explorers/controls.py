@@ -32,7 +32,8 @@ from pathlib import Path
 
 import traitlets
 
-__all__ = ["MOUNT", "Control", "check_value", "controls_json", "float_trait", "module_source", "script"]
+__all__ = ["MOUNT", "Control", "check_value", "controls_json", "float_trait", "module_source",
+           "script"]
 
 _HERE = Path(__file__).parent
 

@@ -122,7 +122,7 @@ function render({model, el}) {
       `${format(get("t_end"))} s: ${difference.toExponential(1)} (rounding: they integrate ` +
       `the same equations). The rod's stretch at the end, integrated in Cartesian coordinates: ` +
       `${at(plain)} m without stabilization, ${at(held)} m with it.`;
-    last = {params: p, state: y0, forces, dt, steps, runs, plain, held, difference};
+    last = {params: p, state: y0, forces, gains, dt, steps, runs, plain, held, difference};
   }
 
   for (const {controls: specs} of CONTROLS) {

@@ -9,11 +9,12 @@ const COLOURS = {tau: "#1f77b4", O: "#ff7f0e", A: "#2ca02c", B: "#d62728", C: "#
                  crank: "#1f77b4", coupler: "#2ca02c", rocker: "#d62728"};
 // CONTROLS, THETA, BRANCHES and SIGMA are generated from Python (lib/book/explorers/fourbar.py).
 
-function fourbarPoints(p, theta, state) {
-  const [a, h] = p;
-  const A = [a * Math.cos(theta), a * Math.sin(theta)];
-  const B = [A[0] + h * Math.cos(theta + state.phi), A[1] + h * Math.sin(theta + state.phi)];
-  return {O: [0, 0], A, B, C: [p[3], 0]};
+// The pins and the centres of mass at a closed crank state, from the generated positions():
+// {O, A, B, C, G: [G1, G2, G3]}. O and C are the ground pivots (0, 0) and (g, 0).
+function linkagePoints(p, state) {
+  const [Ax, Ay, Bx, By, G1x, G1y, G2x, G2y, G3x, G3y] = positions(state.unit, p);
+  return {O: [0, 0], A: [Ax, Ay], B: [Bx, By], C: [p[3], 0],
+          G: [[G1x, G1y], [G2x, G2y], [G3x, G3y]]};
 }
 
 function rangeText(ranges) {
@@ -108,10 +109,11 @@ function render({model, el}) {
              `${rangeText(kind.ranges)}.`);
       return;
     }
-    const thetas = [], times = [], rows = [];
+    const thetas = [], times = [], rows = [], points = [];
     for (let k = 0; k < SAMPLES; k++) {
       const th = 2 * Math.PI * k / (SAMPLES - 1);
-      const row = inverseDynamics(p, th, omega, 0, sigma);
+      const state = crankState(p, th, sigma);
+      const row = state.closes && !state.toggle ? inverseDynamics(p, th, omega, 0, sigma) : null;
       if (row === null) {
         refuse(`The coupler and the rocker line up (transmission angle 0 or π) at θ = ` +
                `${format(th, 4)} rad: there the crank cannot drive this linkage. Try the ` +
@@ -119,16 +121,15 @@ function render({model, el}) {
         return;
       }
       thetas.push(th); times.push(th / omega); rows.push(row);
+      points.push(linkagePoints(p, state));
     }
     const column = name => rows.map(r => r[OUTPUTS.indexOf(name)]);
     const tau = column("tau");
+    const start = OUTPUTS.indexOf("F_Ox");
+    const pinForces = rows.map(r => pin_force_magnitudes(r.slice(start, start + 8)));
     const magnitudes = {};
-    for (const pin of PINS) {
-      const fx = column(`F_${pin}x`), fy = column(`F_${pin}y`);
-      magnitudes[pin] = fx.map((x, k) => Math.hypot(x, fy[k]));
-    }
+    PINS.forEach((pin, k) => { magnitudes[pin] = pinForces.map(m => m[k]); });
     // the drawing's extent over the whole revolution, so that it stays put while it turns
-    const points = thetas.map((th, k) => fourbarPoints(p, th, {phi: rows[k][1]}));
     let xlo = Math.min(0, p[3]), xhi = Math.max(0, p[3]), ylo = 0, yhi = 0;
     for (const q of points) {
       for (const [x, y] of [q.A, q.B]) {
@@ -141,8 +142,7 @@ function render({model, el}) {
                          `${yhi - ylo + 2 * pad + 0.06 * size}`);
     const r = 0.018 * size;
     drawing.style.setProperty("--pmb-unit", `${r}px`);
-    const com = points.map(q => [(q.A[0] + q.B[0]) / 2, (q.A[1] + q.B[1]) / 2]);
-    pathLine.setAttribute("points", com.map(([x, y]) => `${x},${-y}`).join(" "));
+    pathLine.setAttribute("points", points.map(q => `${q.G[1][0]},${-q.G[1][1]}`).join(" "));
     ground.replaceChildren();
     for (const x of [0, p[3]]) {
       svgNode("path", {d: `M ${x} 0 L ${x - 2.2 * r} ${3.2 * r} L ${x + 2.2 * r} ${3.2 * r} Z`},
@@ -175,16 +175,17 @@ function render({model, el}) {
     if (!current) return;
     const {p, omega, sigma} = current;
     const th = model.get("theta");
+    const state = crankState(p, th, sigma);
+    if (!state.closes || state.toggle) return;  // only between samples that all close
     const row = inverseDynamics(p, th, omega, 0, sigma);
-    if (row === null) return;  // between samples of a revolution that closes at every one
-    const q = fourbarPoints(p, th, {phi: row[1]});
+    const q = linkagePoints(p, state);
     const segments = {crank: [q.O, q.A], coupler: [q.A, q.B], rocker: [q.C, q.B]};
     Object.entries(segments).forEach(([name, [u, v]], k) => {
       const line = links[name];
       line.setAttribute("x1", u[0]); line.setAttribute("y1", -u[1]);
       line.setAttribute("x2", v[0]); line.setAttribute("y2", -v[1]);
-      centres[k].setAttribute("cx", (u[0] + v[0]) / 2);
-      centres[k].setAttribute("cy", -(u[1] + v[1]) / 2);
+      centres[k].setAttribute("cx", q.G[k][0]);
+      centres[k].setAttribute("cy", -q.G[k][1]);
     });
     PINS.forEach((pin, k) => {
       const [x, y] = q[pin];

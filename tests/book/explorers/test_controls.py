@@ -54,9 +54,9 @@ def test_the_module_is_the_generated_code_then_the_data_then_the_scripts():
 
 def test_the_scripts_compute_no_physics():
     """The hand-written files draw and react; every formula comes from the generated module.
-    A trigonometric or square-root call in them would be a formula typed by hand (the one
-    exception: the drawing's positions of A and B, from the crank angle and φ)."""
-    for name in ("common.js", "exercise1.js"):
+    A trigonometric, square-root or norm call in them would be a formula typed by hand."""
+    for name in ("common.js", "fourbar.js", "exercise1.js"):
         text = controls.script(name)
-        for call in ("Math.sin", "Math.cos", "Math.sqrt", "Math.atan", "Math.acos"):
+        for call in ("Math.sin", "Math.cos", "Math.tan", "Math.sqrt", "Math.hypot", "Math.atan",
+                     "Math.acos", "Math.asin"):
             assert call not in text, (name, call)

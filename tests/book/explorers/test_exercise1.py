@@ -28,37 +28,51 @@ def mounted(browser):
     view.close()
 
 
-def _lib_runs(state):
-    params = {k: state[k] for k in ("m1", "m2", "h", "g")}
-    start = {"x1": 0.0, "y1": 0.0, "theta": state["theta"], "x1_dot": state["x1_dot"],
-             "y1_dot": state["y1_dot"], "theta_dot": state["theta_dot"]}
-    forces = {"f1": (state["f1x"], state["f1y"]), "f2": (state["f2x"], state["f2y"])}
-    t_end = round(state["t_end"] / state["dt"]) * state["dt"]
-    runs = sim.simulate_all(params, start, forces, t_end=t_end, dt=state["dt"])
-    plain = sim.simulate_cartesian(params, start, forces, t_end=t_end, dt=state["dt"])[1]
-    held = sim.simulate_cartesian(params, start, forces, t_end=t_end, dt=state["dt"],
-                                  alpha=state["alpha"], beta=state["beta"])[1]
+def _lib_runs(shown):
+    """lib.exercise1.simulation's runs at what the explorer shows."""
+    params = dict(zip(("m1", "m2", "h", "g"), shown["params"], strict=True))
+    start = dict(zip(("x1", "y1", "theta", "x1_dot", "y1_dot", "theta_dot"), shown["state"],
+                     strict=True))
+    f = shown["forces"]
+    forces = {"f1": (f[0], f[1]), "f2": (f[2], f[3])}
+    dt = shown["dt"]
+    t_end = shown["steps"] * dt
+    runs = sim.simulate_all(params, start, forces, t_end=t_end, dt=dt)
+    plain = sim.simulate_cartesian(params, start, forces, t_end=t_end, dt=dt)[1]
+    alpha, beta = shown["gains"]
+    held = sim.simulate_cartesian(params, start, forces, t_end=t_end, dt=dt, alpha=alpha,
+                                  beta=beta)[1]
     return (runs, sim.constraint_violation(params, plain),
             sim.constraint_violation(params, held))
 
 
-def check_against_lib(mounted):
-    """What the explorer shows against lib.exercise1.simulation, at its current controls."""
-    state = mounted.js("window.pmbState")
-    shown = mounted.shown()
-    runs, plain, held = _lib_runs(state)
+def check_against_lib(view, controls=None):
+    """What the explorer shows against lib.exercise1.simulation; with ``controls`` (name →
+    value), also that it shows the motion those controls set."""
+    shown = view.shown()
+    if controls:
+        named = dict(zip(("m1", "m2", "h", "g"), shown["params"], strict=True))
+        named.update(zip(("theta", "x1_dot", "y1_dot", "theta_dot"),
+                         [shown["state"][k] for k in (2, 3, 4, 5)], strict=True))
+        named.update(zip(("f1x", "f1y", "f2x", "f2y"), shown["forces"], strict=True))
+        named.update(alpha=shown["gains"][0], beta=shown["gains"][1], dt=shown["dt"],
+                     t_end=shown["steps"] * shown["dt"])
+        for name, value in controls.items():
+            assert named[name] == pytest.approx(value, abs=1e-12), name
+    runs, plain, held = _lib_runs(shown)
+    h = shown["params"][2]
     for name, (_, ys) in runs.items():
         got = np.array(shown["runs"][name])
         assert got.shape == ys.shape, name
         assert np.max(np.abs(got - ys) / np.maximum(np.abs(ys), 1.0)) <= 1e-9, name
     # the stretch itself is a rounding-size number: compared absolutely, at the rod's scale
-    assert np.max(np.abs(np.array(shown["plain"]) - plain)) <= 1e-12 * state["h"]
-    assert np.max(np.abs(np.array(shown["held"]) - held)) <= 1e-12 * state["h"]
+    assert np.max(np.abs(np.array(shown["plain"]) - plain)) <= 1e-12 * h
+    assert np.max(np.abs(np.array(shown["held"]) - held)) <= 1e-12 * h
     return shown
 
 
 def test_the_three_paths_and_the_drift_are_lib_s_and_follow_the_controls(mounted):
-    first = check_against_lib(mounted)
+    first = check_against_lib(mounted, DEFAULTS)
     assert first["difference"] < 1e-12
     assert max(abs(v) for v in first["held"]) < max(abs(v) for v in first["plain"])
     before = mounted.js("document.querySelector('polyline[data-name=approach1-1]')"
@@ -67,7 +81,7 @@ def test_the_three_paths_and_the_drift_are_lib_s_and_follow_the_controls(mounted
                         ("alpha", 0.0), ("beta", 10.0)):
         mounted.drag(name, value)
         assert mounted.js("window.pmbState")[name] == value
-        check_against_lib(mounted)
+        check_against_lib(mounted, {name: value})
     after = mounted.js("document.querySelector('polyline[data-name=approach1-1]')"
                        ".getAttribute('points')")
     assert after != before

@@ -208,6 +208,32 @@ def test_the_crank_angle_slider_and_the_keyboard_move_the_linkage(mounted):
     assert all(n == 1 for n in labels), labels  # every control has its label
 
 
+@pytest.mark.parametrize("branch", fourbar.BRANCHES)
+def test_the_drawing_is_the_linkage_lib_computes(mounted, branch):
+    from lib.book.fourbar_plots import linkage_points
+
+    mounted.js(f"document.querySelector('.pmb-fourbar select[name=branch]').value = '{branch}';"
+               "document.querySelector('.pmb-fourbar select[name=branch]')"
+               ".dispatchEvent(new Event('change'))")
+    for name, value in (("theta", 1.234), ("b", 2.2)):
+        mounted.drag(name, value)
+    shown = mounted.shown()
+    lb = fourbar.FourBar(*shown["params"])
+    expected = linkage_points(lb, shown["frame"]["theta"], branch)
+    drawn = mounted.js("""() => Object.fromEntries(['crank', 'coupler', 'rocker'].map(n => {
+        const l = document.querySelector(`.pmb-${n}`);
+        return [n, ['x1', 'y1', 'x2', 'y2'].map(k => Number(l.getAttribute(k)))]; }))""")
+    flip = np.array([1, -1, 1, -1])  # the drawing's y axis points down the screen
+    for name, (u, v) in {"crank": "OA", "coupler": "AB", "rocker": "CB"}.items():
+        wanted = np.concatenate([expected[u], expected[v]])
+        assert np.allclose(np.array(drawn[name]) * flip, wanted, rtol=0, atol=1e-12), name
+    centres = mounted.js("() => [...document.querySelectorAll('.pmb-com')].map(c => "
+                         "[Number(c.getAttribute('cx')), -Number(c.getAttribute('cy'))])")
+    midpoints = [(expected["O"] + expected["A"]) / 2, (expected["A"] + expected["B"]) / 2,
+                 (expected["C"] + expected["B"]) / 2]
+    assert np.allclose(centres, midpoints, rtol=0, atol=1e-12)
+
+
 def test_play_turns_the_crank_at_display_rate_and_pause_stops_it(mounted):
     mounted.js("document.querySelector('.pmb-play').click()")
     mounted.page.wait_for_timeout(600)

@@ -24,4 +24,10 @@ MUTANTS = [
      'Formula("crank_range", (COSINES,)', 'Formula("crank_range", (COSINES[::-1],)'),
     ("Grashof's sums registered as (p + q, s + l)",
      "(*grashof_sums(), shortest_link())", "(*grashof_sums()[::-1], shortest_link())"),
+    ("the coupler's centre of mass drawn at B",
+     "vectors = (P[\"A\"], P[\"B2\"], *centres_of_mass())",
+     "vectors = (P[\"A\"], P[\"B2\"], *centres_of_mass()[:1], P[\"B2\"], "
+     "centres_of_mass()[2])"),
+    ("a pin force's magnitude from one component",
+     "sp.sqrt(PIN_UNKNOWNS[k] ** 2 + PIN_UNKNOWNS[k + 1] ** 2)", "sp.Abs(PIN_UNKNOWNS[k])"),
 ]
