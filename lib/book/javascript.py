@@ -22,7 +22,9 @@ True
 from __future__ import annotations
 
 import functools
+import hashlib
 import re
+from pathlib import Path
 
 import sympy as sp
 from sympy.printing.jscode import JavascriptCodePrinter
@@ -133,6 +135,35 @@ export function grashof(p) {
 """
 
 
+_CHECKOUT = Path(__file__).resolve().parents[2]
+
+
+def _stored(name: str, build) -> str:
+    """``build()``, the text of a generated module, kept on disk under _build/generated/ in a
+    checkout of the book, by a key of sympy's version and every lib/ Python source: deriving
+    and printing takes seconds, and every test process, notebook kernel and planted mistake
+    of a hand-written script would pay them again for the same text. Any change to lib's
+    Python (or to sympy) is a new key. Outside a checkout (an installed package), or where the
+    folder cannot be written, it is simply built."""
+    if not (_CHECKOUT / "pyproject.toml").is_file():
+        return build()
+    digest = hashlib.sha256(sp.__version__.encode())
+    for path in sorted((_CHECKOUT / "lib").rglob("*.py")):
+        digest.update(str(path.relative_to(_CHECKOUT)).encode() + b"\0" + path.read_bytes())
+    stored = _CHECKOUT / "_build" / "generated" / f"{name}-{digest.hexdigest()[:20]}.js"
+    if stored.is_file():
+        return stored.read_text(encoding="utf-8")
+    text = build()
+    try:
+        stored.parent.mkdir(parents=True, exist_ok=True)
+        partial = stored.with_suffix(f".{id(text)}.tmp")  # no reader sees half a file
+        partial.write_text(text, encoding="utf-8")
+        partial.replace(stored)
+    except OSError:
+        pass
+    return text
+
+
 @functools.cache
 def fourbar_module() -> str:
     """The four-bar's numeric formulas as an ES module: one function per
@@ -142,6 +173,10 @@ def fourbar_module() -> str:
     ``inverseDynamics`` (τ, φ, ψ, their rates and the pin forces, in the order of ``OUTPUTS``;
     null where the linkage does not close or is at a toggle) and ``grashof`` (label, θ ranges,
     full revolution or not, Grashof or not, shortest link: :func:`lib.fourbar.grashof`)."""
+    return _stored("fourbar", _fourbar_source)
+
+
+def _fourbar_source() -> str:
     import json
 
     from lib.fourbar import numeric
@@ -170,6 +205,10 @@ def exercise1_module() -> str:
     gains (α, β), returning [ẍ1, ÿ1, ẍ2, ÿ2, λ] (:func:`lib.exercise1.approach2.
     numeric_cartesian_accelerations`); ``cartesian_state(params, state)``, the coordinate map
     to the Cartesian state, and ``rod_stretch(params, cartesianState)`` = |q1 − q2| − h."""
+    return _stored("exercise1", _exercise1_source)
+
+
+def _exercise1_source() -> str:
     from lib.exercise1 import approach1, approach2, newton_euler, system
     from lib.symbols import ex1, t, to_plain
 

@@ -197,3 +197,24 @@ def test_the_modules_are_self_contained_text():
     for source in (javascript.fourbar_module(), javascript.exercise1_module()):
         assert "import " not in source and "fetch(" not in source
         json.dumps(source)  # embeddable in a page or a widget's state as it is
+
+
+def test_the_stored_text_is_what_building_gives_and_any_change_in_lib_builds_again(
+        tmp_path, monkeypatch):
+    (tmp_path / "pyproject.toml").write_text("")
+    (tmp_path / "lib").mkdir()
+    source = tmp_path / "lib" / "physics.py"
+    source.write_text("A = 1\n")
+    monkeypatch.setattr(javascript, "_CHECKOUT", tmp_path)
+    builds = []
+
+    def build():
+        builds.append(source.read_text())
+        return f"// from {source.read_text()!r}"
+
+    first = javascript._stored("m", build)
+    assert javascript._stored("m", build) == first and len(builds) == 1  # kept
+    source.write_text("A = 2\n")
+    assert javascript._stored("m", build) == "// from 'A = 2\\n'" and len(builds) == 2
+    # and the real modules: what is stored is what a fresh derivation prints
+    assert javascript.fourbar_module() == javascript._fourbar_source()

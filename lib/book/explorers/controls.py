@@ -30,10 +30,11 @@ import math
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+import anywidget
 import traitlets
 
-__all__ = ["MOUNT", "Control", "check_value", "controls_json", "float_trait", "module_source",
-           "script"]
+__all__ = ["MOUNT", "Control", "Explorer", "check_value", "controls_json", "float_trait",
+           "float_traits", "module_source", "script"]
 
 _HERE = Path(__file__).parent
 
@@ -109,6 +110,35 @@ def float_trait(control: Control):
 
     return (traitlets.Float(control.default).tag(sync=True),
             traitlets.validate(control.name)(validate))
+
+
+def float_traits(controls) -> dict:
+    """:func:`float_trait` for each control, by name (the trait) and ``_validate_<name>`` (its
+    validator), to be put into a class body: ``locals().update(float_traits(...))``."""
+    traits = {}
+    for control in controls:
+        traits[control.name], traits[f"_validate_{control.name}"] = float_trait(control)
+    return traits
+
+
+class Explorer(anywidget.AnyWidget):
+    """What every explorer is: an anywidget widget whose ES module is its class's
+    :meth:`module` (built once per process) and whose style is ``explorers.css``."""
+
+    _esm = traitlets.Unicode().tag(sync=True)
+    _css = traitlets.Unicode().tag(sync=True)
+
+    @classmethod
+    def module(cls) -> str:
+        raise NotImplementedError
+
+    @traitlets.default("_esm")
+    def _default_esm(self):
+        return self.module()
+
+    @traitlets.default("_css")
+    def _default_css(self):
+        return script("explorers.css")
 
 
 def controls_json(groups: dict[str, tuple[Control, ...]]) -> str:

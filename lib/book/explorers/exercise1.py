@@ -29,16 +29,13 @@ from __future__ import annotations
 
 import functools
 
-import anywidget
-import traitlets
-
 from lib.book import javascript
 from lib.book.explorers.controls import (
     Control,
+    Explorer,
     controls_json,
-    float_trait,
+    float_traits,
     module_source,
-    script,
 )
 
 __all__ = ["CONTROLS", "FORMULATIONS", "Exercise1Explorer", "esm"]
@@ -81,21 +78,12 @@ def esm() -> str:
                          "exercise1.js")
 
 
-class Exercise1Explorer(anywidget.AnyWidget):
+class Exercise1Explorer(Explorer):
     """Exercise 1's explorer (see the module docstring). Keyword arguments set the starting
     values of any name of :data:`CONTROLS`."""
 
-    _esm = traitlets.Unicode().tag(sync=True)
-    _css = traitlets.Unicode().tag(sync=True)
+    locals().update(float_traits(c for group in CONTROLS.values() for c in group))
 
-    for _control in (c for group in CONTROLS.values() for c in group):
-        locals()[_control.name], locals()[f"_validate_{_control.name}"] = float_trait(_control)
-    del _control
-
-    @traitlets.default("_esm")
-    def _default_esm(self):
+    @classmethod
+    def module(cls) -> str:
         return esm()
-
-    @traitlets.default("_css")
-    def _default_css(self):
-        return script("explorers.css")

@@ -30,18 +30,17 @@ from __future__ import annotations
 import functools
 import math
 
-import anywidget
 import traitlets
 
 from lib import fourbar
 from lib.book import javascript
 from lib.book.explorers.controls import (
     Control,
-    check_value,
+    Explorer,
     controls_json,
     float_trait,
+    float_traits,
     module_source,
-    script,
 )
 
 __all__ = ["CONTROLS", "PINS", "FourbarExplorer", "esm"]
@@ -81,28 +80,19 @@ def esm() -> str:
                          "fourbar.js")
 
 
-class FourbarExplorer(anywidget.AnyWidget):
+class FourbarExplorer(Explorer):
     """The four-bar explorer (see the module docstring). Keyword arguments set the starting
     values: any name of :data:`CONTROLS`, ``branch``, ``theta`` and ``forces`` (the pins whose
     force magnitudes are plotted, a subset of :data:`PINS`)."""
 
-    _esm = traitlets.Unicode().tag(sync=True)
-    _css = traitlets.Unicode().tag(sync=True)
     branch = traitlets.Unicode("open").tag(sync=True)
-    theta = traitlets.Float(0.0).tag(sync=True)
+    theta, _validate_theta = float_trait(_THETA)
     forces = traitlets.List(traitlets.Unicode(), default_value=[]).tag(sync=True)
+    locals().update(float_traits(_BY_NAME.values()))
 
-    for _control in _BY_NAME.values():
-        locals()[_control.name], locals()[f"_validate_{_control.name}"] = float_trait(_control)
-    del _control
-
-    @traitlets.default("_esm")
-    def _default_esm(self):
+    @classmethod
+    def module(cls) -> str:
         return esm()
-
-    @traitlets.default("_css")
-    def _default_css(self):
-        return script("explorers.css")
 
     @traitlets.validate("branch")
     def _validate_branch(self, proposal):
@@ -110,13 +100,6 @@ class FourbarExplorer(anywidget.AnyWidget):
             raise traitlets.TraitError(f"branch must be one of {list(fourbar.BRANCHES)}, got "
                                        f"{proposal['value']!r}")
         return proposal["value"]
-
-    @traitlets.validate("theta")
-    def _validate_theta(self, proposal):
-        try:
-            return check_value(_THETA, proposal["value"])
-        except ValueError as error:
-            raise traitlets.TraitError(str(error)) from None
 
     @traitlets.validate("forces")
     def _validate_forces(self, proposal):

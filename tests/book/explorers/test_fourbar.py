@@ -203,6 +203,14 @@ def test_the_crank_angle_slider_and_the_keyboard_move_the_linkage(mounted):
     lb = fourbar.FourBar(*mounted.shown()["params"])
     expected = fourbar.inverse_dynamics(lb, frame["theta"], mounted.shown()["omega"], 0.0)
     assert _relative(frame["tau"], expected["tau"]) <= RTOL
+    # the marker sits on the τ curve at t = θ/ω: between the curve's points on either side
+    marker = mounted.js("() => { const m = document.querySelector('.pmb-marker'); "
+                        "return [Number(m.getAttribute('cx')), Number(m.getAttribute('cy'))]; }")
+    curve = np.array([[float(v) for v in point.split(",")] for point in mounted.js(
+        "document.querySelector('polyline[data-name=tau]').getAttribute('points')").split()])
+    k = int(np.searchsorted(mounted.shown()["thetas"], frame["theta"]))
+    (x0, y0), (x1, y1) = curve[k - 1], curve[k]
+    assert x0 <= marker[0] <= x1 and min(y0, y1) - 1e-6 <= marker[1] <= max(y0, y1) + 1e-6
     labels = mounted.js("() => [...document.querySelectorAll('.pmb-fourbar input')].map(i => "
                         "i.labels.length)")
     assert all(n == 1 for n in labels), labels  # every control has its label
