@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import os
 import re
 from pathlib import Path
 
@@ -156,7 +157,7 @@ def _stored(name: str, build) -> str:
     text = build()
     try:
         stored.parent.mkdir(parents=True, exist_ok=True)
-        partial = stored.with_suffix(f".{id(text)}.tmp")  # no reader sees half a file
+        partial = stored.with_suffix(f".{os.getpid()}.tmp")  # no reader sees half a file
         partial.write_text(text, encoding="utf-8")
         partial.replace(stored)
     except OSError:
