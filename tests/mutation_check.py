@@ -31,7 +31,9 @@ def load_mutants_file(path: Path):
     """The module object of one tests/mutants/<name>.py (MODULE, TESTS, MUTANTS).
 
     MODULE is the path of the module it mutates, TESTS the test files that guard it, MUTANTS a
-    list of (description, old text, new text); the old text must occur exactly once.
+    list of (description, old text, new text[, tests]); the old text must occur exactly once.
+    The optional fourth item is a pytest ``-k`` expression: the tests of TESTS that must catch
+    this mistake (the ones that guard it; the others need not run for it).
     """
     name = "mutants_" + "_".join(path.relative_to(MUTANTS_DIR).with_suffix("").parts)
     spec = importlib.util.spec_from_file_location(name, path)
@@ -67,19 +69,23 @@ def run(paths: list[Path]) -> int:
                 survivors += len(spec.MUTANTS)
                 continue
             path = copy / module
-            if _pytest(copy, tests).returncode != 0:  # then no failure would say anything
+            # the guards must pass without any mutant, or no failure would say anything
+            if not all(_passes_unmutated(copy, test) for test in tests):
                 print(f"?? {mutants_file.name}: {' '.join(tests)} fail without any mutant")
                 survivors += len(spec.MUTANTS)
                 continue
             original = path.read_text()
-            for description, old, new in spec.MUTANTS:
+            for description, old, new, *guards in spec.MUTANTS:
                 if original.count(old) != 1:
                     print(f"?? {module}: mutant text not found exactly once: {description}")
                     survivors += 1
                     continue
                 path.write_text(original.replace(old, new))
                 # the tests passed on the unmutated copy, so any failure now is the mutant's
-                caught = _pytest(copy, tests).returncode != 0
+                selected = _pytest(copy, tests, *guards)
+                caught = selected.returncode not in (0, 5)  # 5: -k selected no test
+                if selected.returncode == 5:
+                    print(f"?? {module}: {guards[0]!r} selects no test: {description}")
                 survivors += not caught
                 print(f"{'caught  ' if caught else 'SURVIVED'} {module}: {description}")
             path.write_text(original)
@@ -87,9 +93,23 @@ def run(paths: list[Path]) -> int:
     return survivors
 
 
-def _pytest(copy: Path, tests) -> subprocess.CompletedProcess:
+#: test file → whether it passes on the unmutated repository, as found once per process: every
+#: copy is made from the same unchanged tree, and several modules share a guard (the corpus
+#: of tests/grading/test_checks.py guards eight of them, and takes half a minute).
+_UNMUTATED: dict[str, bool] = {}
+
+
+def _passes_unmutated(copy: Path, test: str) -> bool:
+    if test not in _UNMUTATED:
+        _UNMUTATED[test] = _pytest(copy, [test]).returncode == 0
+    return _UNMUTATED[test]
+
+
+def _pytest(copy: Path, tests, select: str | None = None) -> subprocess.CompletedProcess:
+    chosen = ["-k", select] if select else []
     return subprocess.run(
-        [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:nbval", "-o", "addopts=", *tests],
+        [sys.executable, "-m", "pytest", "-x", "-q", "-p", "no:nbval", "-o", "addopts=", *tests,
+         *chosen],
         cwd=copy, capture_output=True, text=True, env=_env(copy),
     )
 

@@ -4,5 +4,5 @@ MODULE = "lib/book/explorers/exercise1.py"
 TESTS = ["tests/book/explorers/test_exercise1.py"]
 MUTANTS = [
     ("a formulation left out", '"FORMULATIONS": formulations}',
-     '"FORMULATIONS": formulations[:2]}'),
+     '"FORMULATIONS": formulations[:2]}', "three_paths"),
 ]

@@ -4,6 +4,6 @@ MODULE = "lib/book/explorers/fourbar.py"
 TESTS = ["tests/book/explorers/test_fourbar.py"]
 MUTANTS = [
     ("the branches' signs swapped", '(1 if branch == "open" else -1)',
-     '(-1 if branch == "open" else 1)'),
-    ("an unknown pin accepted", "        if unknown:\n", "        if False:\n"),
+     '(-1 if branch == "open" else 1)', "torque_on_the_screen"),
+    ("an unknown pin accepted", "        if unknown:\n", "        if False:\n", "python_refuses"),
 ]
