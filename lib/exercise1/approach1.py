@@ -38,6 +38,7 @@ __all__ = [
     "lagrange_terms",
     "lagrangian",
     "mass_matrix",
+    "mass_matrix_determinant",
     "velocity_map",
     "velocity_terms",
 ]
@@ -122,6 +123,18 @@ def mass_matrix() -> sp.ImmutableMatrix:
     """M(q) = ∂²L/∂q̇∂q̇ — the coefficients of q̈ in the equations of motion."""
     L = lagrangian()
     return sp.ImmutableMatrix(sp.hessian(L, _q_dot).applyfunc(sp.factor_terms))
+
+
+@cache
+def mass_matrix_determinant() -> sp.Expr:
+    """det M, simplified and factored: h² m1 m2 (m1 + m2), the same for every θ — so M is
+    invertible everywhere (and, its other leading minors m1 + m2 and (m1 + m2)² being positive
+    too, positive definite).
+
+    >>> mass_matrix_determinant()
+    h**2*m1*m2*(m1 + m2)
+    """
+    return sp.factor(sp.trigsimp(mass_matrix().det()))
 
 
 def _left_sides() -> sp.Matrix:

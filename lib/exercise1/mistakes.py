@@ -8,8 +8,10 @@ to be wrong is here; the tests (tests/exercise1/test_mistakes.py) check that eac
 the correct result.
 
 What the worked solution gets right in these parts is not listed: the coordinate and velocity
-maps, the generalized forces, Approach 1's x and θ equations, Approach 2's four Cartesian
-equations and the second derivative of the constraint, the spatial inertia and its rate Ṁ.
+maps, the generalized forces, Approach 1's x equation, Approach 2's four Cartesian equations and
+the second derivative of the constraint, the spatial inertia and its rate Ṁ. Approach 1's θ
+equation is listed (:func:`approach1_theta_equation`) although it is right, because it does not
+follow from the lines before it (:func:`approach1_theta_residual`).
 """
 
 from __future__ import annotations
@@ -21,6 +23,8 @@ from lib.symbols import ex1, t
 __all__ = [
     "approach1_momentum_rate_theta",
     "approach1_partial_theta",
+    "approach1_theta_equation",
+    "approach1_theta_residual",
     "approach1_y_equation",
     "approach2_lambda",
     "approach2_particle2_equation",
@@ -54,7 +58,8 @@ def approach1_partial_theta() -> sp.Expr:
 
     The worked solution writes m2((ẋ1 − h sin θ θ̇)(−h cos θ) + (ẏ1 + h cos θ θ̇)(−h sin θ))
     − m2 g h cos θ, but ∂q̇2/∂θ = −h θ̇ (cos θ, sin θ): each product needs the factor θ̇. (Its
-    final θ equation is nonetheless right: the terms it drops cancel in d/dt ∂L/∂θ̇ − ∂L/∂θ.)
+    final θ equation is nonetheless right, but not because the errors cancel: see
+    :func:`approach1_theta_residual`.)
     """
     return ex1.m2 * ((_xd - ex1.h * _s * _wd) * (-ex1.h * _c)
                      + (_yd + ex1.h * _c * _wd) * (-ex1.h * _s)) - ex1.m2 * ex1.g * ex1.h * _c
@@ -69,6 +74,34 @@ def approach1_momentum_rate_theta() -> sp.Expr:
     worked solution are garbled (ÿ1 with −sin θ, and ẍ1 where −sin θ θ̇ ẏ1 belongs).
     """
     return ex1.m2 * ex1.h * (-_s * _ydd + _c * _xdd - _c * _wd * _xd - _s * _xdd + ex1.h * _wdd)
+
+
+def approach1_theta_equation() -> sp.Eq:
+    """Approach 1, the worked solution's final θ equation (its Equation 3):
+    m2 cos θ ÿ1 − m2 sin θ ẍ1 + m2 h θ̈ = −f2x sin θ + f2y cos θ − m2 g cos θ.
+
+    This one is *right* (h times it is the book's θ equation); it is here because it does not
+    follow from the worked solution's own lines before it (:func:`approach1_theta_residual`).
+    """
+    lhs = ex1.m2 * _c * _ydd - ex1.m2 * _s * _xdd + ex1.m2 * ex1.h * _wdd
+    return sp.Eq(lhs, -ex1.f2x * _s + ex1.f2y * _c - ex1.m2 * ex1.g * _c)
+
+
+def approach1_theta_residual() -> sp.Expr:
+    """What the worked solution's own θ lines leave over its final θ equation:
+
+    [d/dt ∂L/∂θ̇ − ∂L/∂θ − Q_θ] − h [Equation 3's left side − its right side],
+
+    with its :func:`approach1_momentum_rate_theta`, its :func:`approach1_partial_theta` and its
+    (right) Q_θ = h (−f2x sin θ + f2y cos θ). The residual is
+    m2 h (cos θ ẍ1 − (sin θ + cos θ) ÿ1 + cos θ (1 − θ̇) ẋ1 + sin θ ẏ1), not zero: the two
+    wrong lines do not cancel each other, and subtracting them does not give Equation 3. The
+    final equation is right in spite of the lines before it, not because of them.
+    """
+    theta_force = ex1.h * (-ex1.f2x * _s + ex1.f2y * _c)
+    own = approach1_momentum_rate_theta() - approach1_partial_theta() - theta_force
+    final = approach1_theta_equation()
+    return sp.factor_terms(sp.expand(own - ex1.h * (final.lhs - final.rhs)))
 
 
 def approach2_lambda() -> sp.Expr:

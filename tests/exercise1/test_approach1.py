@@ -55,6 +55,13 @@ def test_mass_matrix_is_symmetric_positive_definite():
         assert np.all(np.linalg.eigvalsh(numeric) > 0)
 
 
+def test_mass_matrix_determinant_is_simplified_and_free_of_theta():
+    det = approach1.mass_matrix_determinant()
+    assert sp.expand(det - ex1.h**2 * ex1.m1 * ex1.m2 * (ex1.m1 + ex1.m2)) == 0
+    assert not det.has(ex1.theta)
+    assert sp.simplify(det - approach1.mass_matrix().det()) == 0
+
+
 _rk4 = rk4_final_state
 
 

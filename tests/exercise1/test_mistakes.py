@@ -54,6 +54,19 @@ def test_garbled_momentum_rate_differs_from_the_derivative():
     assert abs(_value(right - wrong.approach1_momentum_rate_theta(), _true_state())) > 0.1
 
 
+def test_theta_equation_is_right_but_does_not_follow_from_its_own_lines():
+    final = wrong.approach1_theta_equation()
+    right = approach1.equations_of_motion()[2]
+    assert sp.simplify(ex1.h * (final.lhs - final.rhs) - (right.lhs - right.rhs)) == 0
+    residual = wrong.approach1_theta_residual()
+    s, c = sp.sin(ex1.theta), sp.cos(ex1.theta)
+    xd, yd, wd = (q.diff(t) for q in (ex1.x1, ex1.y1, ex1.theta))
+    xdd, ydd = (q.diff(t, 2) for q in (ex1.x1, ex1.y1))
+    expected = ex1.m2 * ex1.h * (c * xdd - (s + c) * ydd + c * (1 - wd) * xd + s * yd)
+    assert sp.expand(residual - expected) == 0
+    assert abs(_value(residual, _true_state())) > 0.1
+
+
 def _true_lambda(theta, theta_dot, f1, f2):
     """λ from the constrained Cartesian LagrangesMethod (its rhs μ is the book's λ)."""
     h = VALUES[ex1.h]

@@ -33,4 +33,9 @@ MUTANTS = [
         "return sp.ImmutableMatrix(coordinate_jacobian(2) * _q_dot)",
         "return sp.ImmutableMatrix(coordinate_jacobian(1) * _q_dot)",
     ),
+    (
+        "det M left unsimplified (sin²θ + cos²θ kept)",
+        "return sp.factor(sp.trigsimp(mass_matrix().det()))",
+        "return sp.factor(mass_matrix().det())",
+    ),
 ]
