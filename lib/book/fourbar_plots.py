@@ -50,7 +50,9 @@ __all__ = [
     "plot_over_theta",
     "plot_pin_forces",
     "plot_torque",
+    "plot_torque_parts",
     "theta_axis",
+    "torque_parts",
 ]
 
 #: Colours of the four pins in :func:`plot_pin_forces` (the accent for the driven pin O).
@@ -261,7 +263,8 @@ def theta_axis(ax, thetas, label: str = r"crank angle $\theta$ (rad)") -> None:
     """Label the x axis with θ and put ticks at the multiples of π/2 inside ``thetas``."""
     lo, hi = float(np.min(thetas)), float(np.max(thetas))
     ks = np.arange(np.ceil(lo / (np.pi / 2) - 1e-9), np.floor(hi / (np.pi / 2) + 1e-9) + 1)
-    names = {0: "0", 1: r"$\pi/2$", -1: r"$-\pi/2$", 2: r"$\pi$", -2: r"$-\pi$"}
+    names = {0: "0", 1: r"$\pi/2$", -1: r"$-\pi/2$", 2: r"$\pi$", -2: r"$-\pi$",
+             4: r"$2\pi$", -4: r"$-2\pi$"}
     ax.set_xticks(ks * np.pi / 2)
     ax.set_xticklabels([names.get(int(k), rf"${int(k)}\pi/2$") for k in ks])
     ax.set_xlim(lo, hi)
@@ -285,6 +288,37 @@ def plot_torque(ax, thetas, taus, *, label: str | None = None, **style) -> Line2
                            **style)
     ax.axhline(0.0, color=GREY, lw=0.8, zorder=1)
     return line
+
+
+def torque_parts(lb: fourbar.FourBar, thetas, theta_dot: float, branch: str = "open") -> dict:
+    """The crank torque at constant crank speed (θ̈ = 0) and its two parts, from the
+    one-coordinate model :func:`lib.fourbar.generalized_dynamics`: ``"inertial"`` = ½ M'(θ) θ̇²,
+    ``"gravity"`` = V'(θ) and ``"tau"`` = their sum (N·m, arrays over ``thetas``). Raises the
+    library's ValueError where the linkage cannot close or toggles."""
+    _M, dM, dV = fourbar.generalized_dynamics(lb, np.asarray(thetas, dtype=float), branch)
+    inertial = 0.5 * dM * theta_dot**2
+    return {"tau": inertial + dV, "inertial": inertial, "gravity": dV}
+
+
+#: Label and style of each curve of :func:`plot_torque_parts`.
+TORQUE_PARTS = {
+    "tau": (r"$\tau$", {"color": ACCENT, "lw": 2.0}),
+    "inertial": (r"$\frac{1}{2}M'\dot\theta^2$",
+                 {"color": PIN_COLOURS["A"], "lw": 1.4, "ls": "--"}),
+    "gravity": (r"$V'$", {"color": PIN_COLOURS["B"], "lw": 1.4, "ls": ":"}),
+}
+
+
+def plot_torque_parts(ax, thetas, parts: dict) -> dict:
+    """τ(θ) and its two parts ½ M' θ̇² and V' (N·m) over the crank angle, one line each, from a
+    :func:`torque_parts` result over ``thetas``, with a legend. Returns the Line2Ds by key."""
+    lines = {}
+    for key, (label, style) in TORQUE_PARTS.items():
+        lines[key] = plot_over_theta(ax, thetas, parts[key], label=label, **style)
+    ax.set_ylabel(r"torque (N·m)")
+    ax.axhline(0.0, color=GREY, lw=0.8, zorder=1)
+    ax.legend(loc="best", fontsize=9)
+    return lines
 
 
 def pin_force_magnitudes(result: dict, pins: str = "OABC") -> dict:

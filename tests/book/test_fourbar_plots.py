@@ -151,6 +151,46 @@ def test_pin_force_magnitudes_and_torque_plot_show_the_data():
     assert [t.get_text() for t in top.get_xticklabels()][2] == "0"
 
 
+@pytest.mark.parametrize("branch", fb.BRANCHES)
+def test_torque_parts_add_up_to_the_inverse_dynamics_torque(branch):
+    thetas = np.linspace(-np.pi, np.pi, 73)
+    for speed in (0.0, 2.5, 6.28):
+        parts = fp.torque_parts(CRANK_ROCKER, thetas, speed, branch)
+        tau = fb.inverse_dynamics(CRANK_ROCKER, thetas, speed, 0.0, branch)["tau"]
+        np.testing.assert_allclose(parts["inertial"] + parts["gravity"], tau, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(parts["tau"], tau, rtol=0, atol=1e-9)
+    # the inertial part is ½ M' θ̇², the gravity part V', each from generalized_dynamics
+    _M, dM, dV = fb.generalized_dynamics(CRANK_ROCKER, thetas, branch)
+    parts = fp.torque_parts(CRANK_ROCKER, thetas, 3.0, branch)
+    np.testing.assert_allclose(parts["inertial"], 0.5 * dM * 9.0, rtol=1e-12)
+    np.testing.assert_allclose(parts["gravity"], dV, rtol=1e-12)
+    at_rest = fp.torque_parts(CRANK_ROCKER, thetas, 0.0, branch)
+    np.testing.assert_array_equal(at_rest["inertial"], 0.0)  # at rest only gravity is left
+    assert np.abs(parts["inertial"]).max() > 1.0 and np.abs(parts["gravity"]).max() > 1.0
+
+
+def test_torque_parts_plot_draws_each_part_under_its_label():
+    thetas = np.linspace(0.0, 2 * np.pi, 91)
+    parts = fp.torque_parts(CRANK_ROCKER, thetas, 6.28)
+    _fig, ax = fp.new_figure()
+    lines = fp.plot_torque_parts(ax, thetas, parts)
+    assert set(lines) == {"tau", "inertial", "gravity"}
+    labels = {"tau": r"$\tau$", "inertial": r"$\frac{1}{2}M'\dot\theta^2$", "gravity": "$V'$"}
+    for key, line in lines.items():
+        np.testing.assert_allclose(line.get_xdata(), thetas)
+        np.testing.assert_allclose(line.get_ydata(), parts[key])
+        assert line.get_label() == labels[key]
+        assert line in ax.lines
+    legend = ax.get_legend()
+    assert [t.get_text() for t in legend.get_texts()] == [labels[k] for k in lines]
+    assert ax.get_ylabel() == "torque (N·m)"
+    assert [t.get_text() for t in ax.get_xticklabels()] == [
+        "0", r"$\pi/2$", r"$\pi$", r"$3\pi/2$", r"$2\pi$"]
+    assert len({line.get_color() for line in lines.values()}) == 3  # told apart
+    lo, hi = ax.get_ylim()
+    assert lo <= min(p.min() for p in parts.values()) and hi >= max(p.max() for p in parts.values())
+
+
 def test_mark_where_shades_each_run_of_true_samples():
     thetas = np.linspace(0, 10, 11)
     mask = np.array([1, 1, 0, 0, 1, 0, 0, 1, 1, 1, 1], dtype=bool)

@@ -14,4 +14,12 @@ MUTANTS = [
     ("pin force magnitude from the x component only",
      'return {pin: np.hypot(*result[f"F_{pin}"]) for pin in pins}',
      'return {pin: np.abs(result[f"F_{pin}"][0]) for pin in pins}'),
+    ("the inertial part without its ½ (M' θ̇² instead of ½ M' θ̇²)",
+     "inertial = 0.5 * dM * theta_dot**2", "inertial = dM * theta_dot**2", "torque_parts"),
+    ("the torque as the inertial part minus gravity's",
+     '"tau": inertial + dV', '"tau": inertial - dV', "torque_parts"),
+    ("the inertial and gravity curves drawn from each other's data (labels swapped)",
+     "lines[key] = plot_over_theta(ax, thetas, parts[key], label=label, **style)",
+     "lines[key] = plot_over_theta(ax, thetas, parts[{'inertial': 'gravity', 'gravity': "
+     "'inertial'}.get(key, key)], label=label, **style)", "torque_parts"),
 ]
