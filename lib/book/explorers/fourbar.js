@@ -2,12 +2,12 @@
 // computes comes from the generated functions in front of this file: grashof, crankState and
 // inverseDynamics (lib/book/javascript.py, printed from lib.fourbar's sympy results).
 
-const PARAMETERS = ["a", "h", "b", "g", "m1", "m2", "m3", "I1", "I2", "I3", "G"];
 const SAMPLES = 721;  // crank angles per revolution, θ_k = 2πk/720: 0, π/2, π, … are among them
 const PINS = ["O", "A", "B", "C"];
 const COLOURS = {tau: "#1f77b4", O: "#ff7f0e", A: "#2ca02c", B: "#d62728", C: "#9467bd",
                  crank: "#1f77b4", coupler: "#2ca02c", rocker: "#d62728"};
-// CONTROLS, THETA, BRANCHES and SIGMA are generated from Python (lib/book/explorers/fourbar.py).
+// PARAMETERS (the order the generated functions take them), CONTROLS, THETA, BRANCHES and
+// SIGMA are generated from Python (lib/book/explorers/fourbar.py).
 
 // The pins and the centres of mass at a closed crank state, from the generated positions():
 // {O, A, B, C, G: [G1, G2, G3]}. O and C are the ground pivots (0, 0) and (g, 0).

@@ -66,6 +66,8 @@ CONTROLS = {
 #: The pins whose force magnitudes the plot can add.
 PINS = ("O", "A", "B", "C")
 _BY_NAME = {c.name: c for group in CONTROLS.values() for c in group}
+#: The linkage's constants in the order the generated functions take them (lib.fourbar).
+_PARAMETER_NAMES = [symbol.name for symbol in fourbar.PARAMETERS]
 _THETA = Control("theta", "θ", 0.0, math.tau, 0.001, "rad", 0.0)
 
 
@@ -75,7 +77,8 @@ def esm() -> str:
     and their signs, then ``common.js`` and ``fourbar.js``."""
     signs = {branch: (1 if branch == "open" else -1) for branch in fourbar.BRANCHES}
     return module_source(javascript.fourbar_module(),
-                         {"CONTROLS": controls_json(CONTROLS), "BRANCHES": list(fourbar.BRANCHES),
+                         {"PARAMETERS": _PARAMETER_NAMES, "CONTROLS": controls_json(CONTROLS),
+                          "BRANCHES": list(fourbar.BRANCHES),
                           "SIGMA": signs, "THETA": _THETA.__dict__},
                          "fourbar.js")
 
@@ -111,5 +114,4 @@ class FourbarExplorer(Explorer):
     def linkage(self) -> fourbar.FourBar:
         """The linkage the explorer shows, as a :class:`lib.fourbar.FourBar` (ValueError when
         it cannot be assembled)."""
-        return fourbar.FourBar(**{name: getattr(self, name) for name in
-                                  ("a", "h", "b", "g", "m1", "m2", "m3", "I1", "I2", "I3", "G")})
+        return fourbar.FourBar(**{name: getattr(self, name) for name in _PARAMETER_NAMES})
