@@ -7,6 +7,10 @@ copyright: "2026"
 logo: ""
 
 only_build_toc_files: true
+
+# book/references.md lists every entry; chapters cite them with {cite:t}`key` or {cite:p}`key`
+bibtex_bibfiles:
+  - book/references.bib
 exclude_patterns:
   - .venv
   - _build
@@ -90,5 +94,6 @@ sphinx:
     numfig: true
     math_eqref_format: "({number})"
     nitpicky: true
+    bibtex_reference_style: author_year
     html_show_copyright: true
     suppress_warnings: []

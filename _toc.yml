@@ -7,6 +7,7 @@ parts:
       - file: book/statement
       - file: book/notation
       - file: book/glossary
+      - file: book/references
   - caption: "Exercise 1: two masses on a rigid rod"
     chapters:
       - file: book/approach1

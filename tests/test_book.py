@@ -354,3 +354,47 @@ def test_pages_load_offline_without_console_errors(browser, served, name):
         assert not visit.problems(), visit.problems()
     finally:
         visit.page.close()
+
+
+def _pages(html: Path) -> list[str]:
+    return sorted(p.relative_to(html).as_posix() for p in html.rglob("*.html")
+                  if p.parent.name not in ("_static", "_sources") and p.name not in
+                  ("genindex.html", "search.html"))
+
+
+def test_no_displayed_equation_is_wider_than_the_text_column_at_1280_px(browser, served, built):
+    from tests.page_checks import DESKTOP, wide_equations
+
+    html, _ = built
+    wide = {}
+    for name in _pages(html):
+        visit = Visit(browser, served, name, width=DESKTOP)
+        try:
+            if found := wide_equations(visit.page):
+                wide[name] = [f"{e['wide']:.0f} px > {e['column']:.0f} px: {e['tex'][:60]}"
+                              for e in found]
+        finally:
+            visit.page.close()
+    assert wide == {}, wide
+
+
+def test_a_too_wide_equation_is_found(browser, served):
+    """The check above can fail: a display equation of 40 terms planted in a page is found."""
+    from tests.page_checks import DESKTOP, wait_for_math, wide_equations
+
+    visit = Visit(browser, served, "book/approach1.html", width=DESKTOP)
+    page = visit.page
+    try:
+        wait_for_math(page)
+        assert wide_equations(page) == []
+        page.evaluate("""() => {
+            const div = document.createElement("div");
+            div.className = "math notranslate nohighlight";
+            div.textContent = "\\\\[" + Array.from({length: 40}, (_, k) => "x_{" + k + "}")
+                                          .join(" + ") + "\\\\]";
+            document.querySelector("article.bd-article section").appendChild(div);
+            return MathJax.typesetPromise([div]);
+        }""")
+        assert len(wide_equations(page)) == 1
+    finally:
+        page.close()
