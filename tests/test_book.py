@@ -125,6 +125,20 @@ def test_glossary_terms_are_linkable(built):
     assert 'href="#term-augmented-Lagrangian"' in text
 
 
+def test_references_page_lists_the_texts_and_chapters_link_to_it(built):
+    """The References page lists the texts issue #14 names, and a chapter's citation is a link
+    to its entry there (sphinxcontrib-bibtex; an unknown key fails the build, -W)."""
+    html, _ = built
+    text = re.sub(r"<[^>]+>", "", page(html, "book/references"))
+    for title in ("Classical Mechanics", "Principles of Dynamics", "Modern Robotics",
+                  "Rigid Body Dynamics Algorithms", "Learn Multibody Dynamics",
+                  "Underactuated Robotics", "Design of Machinery"):
+        assert title in text, title
+    cited = [name for name in ("approach1", "fourbar_kinematics", "newton_euler")
+             if 'href="references.html#id' in page(html, f"book/{name}")]
+    assert cited == ["approach1", "fourbar_kinematics", "newton_euler"], cited
+
+
 def test_build_output_stays_out_of_the_sources(built):
     assert not (ROOT / "book" / "_build").exists()
 
