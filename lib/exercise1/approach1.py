@@ -28,19 +28,24 @@ from lib.symbols import ex1, t, to_plain
 
 __all__ = [
     "COORDINATES",
+    "VIRTUAL_DISPLACEMENTS",
     "accelerations",
     "coordinate_jacobian",
     "coordinate_map",
+    "coriolis_matrix",
     "equations_of_motion",
     "forcing",
     "generalized_forces",
     "gravity_terms",
+    "kinetic_energy",
     "lagrange_terms",
     "lagrangian",
     "mass_matrix",
     "mass_matrix_determinant",
+    "potential_energy",
     "velocity_map",
     "velocity_terms",
+    "virtual_work",
 ]
 
 #: The generalized coordinates of Approach 1, in the order of every vector and matrix here.
@@ -48,6 +53,8 @@ COORDINATES = (ex1.x1, ex1.y1, ex1.theta)
 _q = sp.Matrix(COORDINATES)
 _q_dot = _q.diff(t)
 _q_ddot = _q_dot.diff(t)
+#: δx1, δy1, δθ: the virtual displacements of the coordinates (plain symbols, for δW).
+VIRTUAL_DISPLACEMENTS = sp.symbols(r"\delta{x_1} \delta{y_1} \delta\theta", real=True)
 
 
 def coordinate_map() -> sp.ImmutableMatrix:
@@ -69,6 +76,20 @@ def velocity_map() -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix(coordinate_jacobian(2) * _q_dot)
 
 
+def virtual_work() -> sp.Expr:
+    """δW = f1ᵀδq1 + f2ᵀδq2 with δq1 = (δx1, δy1) and δq2 = (∂q2/∂q) δq, collected by the
+    coordinates' virtual displacements (:data:`VIRTUAL_DISPLACEMENTS`): the coefficient of each
+    is the generalized force Q_i.
+
+    >>> dx, dy, dtheta = VIRTUAL_DISPLACEMENTS
+    >>> virtual_work().coeff(dtheta)
+    -f_2x*h*sin(theta(t)) + f_2y*h*cos(theta(t))
+    """
+    delta = sp.Matrix(VIRTUAL_DISPLACEMENTS)
+    work = (ex1.f1.T * coordinate_jacobian(1) * delta + ex1.f2.T * coordinate_jacobian(2) * delta)
+    return sp.collect(sp.expand(work[0]), VIRTUAL_DISPLACEMENTS)
+
+
 @cache
 def generalized_forces() -> sp.ImmutableMatrix:
     """Q, the coefficients of δq in the applied forces' virtual work f1·δq1 + f2·δq2:
@@ -79,6 +100,35 @@ def generalized_forces() -> sp.ImmutableMatrix:
     """
     Q = coordinate_jacobian(1).T * ex1.f1 + coordinate_jacobian(2).T * ex1.f2
     return sp.ImmutableMatrix(sp.expand(Q))
+
+
+@cache
+def kinetic_energy() -> sp.Expr:
+    """T(q, q̇) = ½ m1 |q̇1|² + ½ m2 |q̇2|² with q̇2 from the coordinate map, grouped by the
+    velocities (sin²θ + cos²θ = 1 used):
+
+    T = ½ (m1 + m2)(ẋ1² + ẏ1²) + m2 h θ̇ (cos θ ẏ1 − sin θ ẋ1) + ½ m2 h² θ̇².
+
+    >>> sp.factor(kinetic_energy().subs({ex1.x1.diff(t): 0, ex1.y1.diff(t): 0}))
+    h**2*m2*Derivative(theta(t), t)**2/2
+    """
+    T = sp.expand(sp.trigsimp(sp.expand(system.kinetic_energy(ex1.q1.diff(t), velocity_map()))))
+    x1_dot, y1_dot, theta_dot = _q_dot
+    translation = sp.factor(T.coeff(x1_dot, 2)) * (x1_dot**2 + y1_dot**2)
+    spin = T.coeff(theta_dot, 2) * theta_dot**2
+    coupling = sp.factor_terms(sp.expand(T - translation - spin))
+    return translation + coupling + spin
+
+
+@cache
+def potential_energy() -> sp.Expr:
+    """V(q) = m1 g y1 + m2 g y2 with y2 = y1 + h sin θ: (m1 + m2) g y1 + m2 g h sin θ.
+
+    >>> potential_energy().subs(ex1.theta, 0)
+    g*(m1 + m2)*y1(t)
+    """
+    V = sp.expand(system.potential_energy(ex1.q1, coordinate_map()))
+    return sp.factor(V.coeff(ex1.y1)) * ex1.y1 + sp.expand(V - V.coeff(ex1.y1) * ex1.y1)
 
 
 @cache
@@ -154,6 +204,31 @@ def velocity_terms() -> sp.ImmutableMatrix:
     centripetal terms quadratic in the velocities."""
     rest = _left_sides() - mass_matrix() * _q_ddot - gravity_terms()
     return sp.ImmutableMatrix(sp.expand(rest).applyfunc(sp.factor_terms))
+
+
+@cache
+def coriolis_matrix() -> sp.ImmutableMatrix:
+    """C(q, q̇) of the manipulator equation M(q) q̈ + C(q, q̇) q̇ + g(q) = Q, from the
+    Christoffel symbols of M: C_ij = Σ_k ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j − ∂M_jk/∂q_i) q̇_k.
+
+    C q̇ is :func:`velocity_terms`, and with this choice Ṁ − 2C is skew-symmetric. Here M
+    depends on θ only, so C has a single non-zero column, the θ one:
+
+    >>> coriolis_matrix()[:, :2] == sp.zeros(3, 2)
+    True
+    >>> coriolis_matrix()[0, 2]
+    -h*m2*cos(theta(t))*Derivative(theta(t), t)
+    """
+    M = mass_matrix()
+    n = len(COORDINATES)
+    C = sp.zeros(n, n)
+    for i in range(n):
+        for j in range(n):
+            C[i, j] = sum(
+                (M[i, j].diff(_q[k]) + M[i, k].diff(_q[j]) - M[j, k].diff(_q[i])) * _q_dot[k] / 2
+                for k in range(n)
+            )
+    return sp.ImmutableMatrix(C.applyfunc(sp.factor_terms))
 
 
 @cache

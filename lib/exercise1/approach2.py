@@ -35,7 +35,9 @@ __all__ = [
     "BETA",
     "CARTESIAN_ARGUMENTS",
     "COORDINATES",
+    "ROD_TENSION",
     "acceleration_function",
+    "acceleration_system",
     "accelerations",
     "angular_acceleration",
     "applied_forces",
@@ -44,17 +46,21 @@ __all__ = [
     "cartesian_accelerations",
     "constraint",
     "constraint_acceleration",
+    "constraint_jacobian",
     "constraint_rate",
     "equations_of_motion",
     "equations_with_multiplier",
+    "equations_with_tension",
     "lagrange_terms",
     "multiplier",
+    "multiplier_equation",
     "multiplier_in_theta",
     "numeric_accelerations",
     "numeric_cartesian_accelerations",
     "relative_acceleration",
     "rod_force",
     "rod_kinematics",
+    "rod_tension",
     "stabilized_constraint_acceleration",
     "vector_equations",
 ]
@@ -67,6 +73,8 @@ _q_ddot = _q_dot.diff(t)
 _rod = ex1.q1 - ex1.q2  # q1 − q2, from particle 2 to particle 1
 _s, _c = sp.sin(ex1.theta), sp.cos(ex1.theta)
 _u = sp.Matrix([_c, _s])  # unit vector along the rod, from particle 1 to particle 2
+#: S, the rod's tension (its pull on each particle, along the rod): S = −2hλ, positive in tension.
+ROD_TENSION = sp.Symbol("S", real=True)
 
 
 def _collect_multiplier(expr) -> sp.Expr:
@@ -84,6 +92,15 @@ def constraint() -> sp.Expr:
 def constraint_rate() -> sp.Expr:
     """ċ = 2 (q1 − q2)ᵀ(q̇1 − q̇2): zero along every motion that keeps c = 0."""
     return constraint().diff(t)
+
+
+def constraint_jacobian() -> sp.ImmutableMatrix:
+    """G = ∂c/∂q (1 × 4) in q = (x1, y1, x2, y2): ċ = G q̇, and the rod forces are Gᵀλ.
+
+    >>> constraint_jacobian()
+    Matrix([[2*x1(t) - 2*x2(t), 2*y1(t) - 2*y2(t), -2*x1(t) + 2*x2(t), -2*y1(t) + 2*y2(t)]])
+    """
+    return sp.ImmutableMatrix(sp.Matrix([constraint()]).jacobian(_q))
 
 
 @cache
@@ -223,6 +240,25 @@ def multiplier() -> sp.Expr:
     return -numerator.subs(back) / denominator
 
 
+@cache
+def multiplier_equation() -> sp.Eq:
+    """The one equation λ solves: (q1 − q2)ᵀ times :func:`relative_acceleration`, put into
+    :func:`constraint_acceleration`, with |q1 − q2|² = h² (the constraint):
+
+    (q1 − q2)ᵀ(f1/m1 − f2/m2) + 2 h² (1/m1 + 1/m2) λ = −|q̇1 − q̇2|².
+
+    >>> multiplier_equation().lhs.coeff(ex1.lam)
+    2*h**2*(m1 + m2)/(m1*m2)
+    """
+    relative = relative_acceleration()
+    per_lambda = relative.applyfunc(lambda e: sp.expand(e).coeff(ex1.lam))
+    free = (sp.Matrix(relative) - per_lambda * ex1.lam).applyfunc(sp.expand)
+    # (q1 − q2)ᵀ(2λ(1/m1 + 1/m2)(q1 − q2)) = 2λ(1/m1 + 1/m2)|q1 − q2|², and |q1 − q2|² = h²
+    coefficient = sp.factor(sp.cancel(_rod.dot(per_lambda) / _rod.dot(_rod)))
+    forces = sp.Add(*(d * a for d, a in zip(_rod, free, strict=True)))
+    return sp.Eq(forces + coefficient * ex1.h**2 * ex1.lam, constraint_acceleration().rhs)
+
+
 def _theta_map() -> list:
     """q2, q̇2 by the coordinate map q2 = q1 + h (cos θ, sin θ), highest derivatives first."""
     q2 = ex1.q2_of(ex1.q1, ex1.theta)
@@ -278,6 +314,63 @@ def equations_with_multiplier() -> tuple[sp.Eq, sp.Eq]:
         rhs = sp.expand(eq.rhs - rod) + along
         out.append(sp.Eq(eq.lhs, sp.ImmutableMatrix(rhs)))
     return tuple(out)
+
+
+@cache
+def rod_tension() -> sp.Expr:
+    """S = −2hλ, the rod's tension (:data:`ROD_TENSION`: its pull on each particle towards the
+    other; S < 0 is compression), with λ from :func:`multiplier_in_theta`:
+
+    S = [m1 m2 h θ̇² − cos θ (m2 f1x − m1 f2x) − sin θ (m2 f1y − m1 f2y)] / (m1 + m2).
+
+    >>> rod_tension().subs({ex1.f1x: 0, ex1.f1y: 0, ex1.f2x: 0, ex1.f2y: 0})
+    h*m1*m2*Derivative(theta(t), t)**2/(m1 + m2)
+    """
+    lam = multiplier_in_theta()
+    numerator, denominator = sp.fraction(sp.factor(sp.together(-2 * ex1.h * lam)))
+    grouped = sp.collect(sp.expand(numerator), [_c, _s], evaluate=False)
+    # the forces' terms as −cos θ (m2 f1x − m1 f2x): the λ of :func:`multiplier_in_theta`
+    numerator = sp.Add(*(sp.Mul(-1, sp.factor(-v), k) if k != 1 else v
+                         for k, v in grouped.items()))
+    return numerator / denominator
+
+
+@cache
+def equations_with_tension() -> tuple[sp.Eq, sp.Eq]:
+    """The vector equations with the rod force written by the tension S (:data:`ROD_TENSION`)
+    and u = (cos θ, sin θ), the direction from particle 1 to particle 2:
+
+    m1 q̈1 = f1 + S u − m1 g e_y,   m2 q̈2 = f2 − S u − m2 g e_y,
+
+    with S = :func:`rod_tension` (:func:`equations_with_multiplier` has it substituted).
+
+    >>> equations_with_tension()[1].rhs[0]
+    -S*cos(theta(t)) + f_2x
+    """
+    out = []
+    for eq, rod in zip(vector_equations(), rod_force(), strict=True):
+        along = rod.subs(_theta_map()).applyfunc(sp.trigsimp)  # ∓2hλ u
+        rhs = sp.expand(eq.rhs - rod) + along.subs(ex1.lam, -ROD_TENSION / (2 * ex1.h))
+        out.append(sp.Eq(eq.lhs, sp.ImmutableMatrix(sp.expand(rhs))))
+    return tuple(out)
+
+
+@cache
+def acceleration_system() -> tuple[sp.ImmutableMatrix, sp.ImmutableMatrix]:
+    """(A, b) of the linear system A (q̈1, q̈2, λ) = b that index reduction leaves: the four
+    Euler–Lagrange equations and c̈ = G q̈ + Ġ q̇ = 0 (G = :func:`constraint_jacobian`),
+
+    [[M, −Gᵀ], [G, 0]] (q̈, λ) = (f − ∂V/∂q, −Ġ q̇),   M = diag(m1, m1, m2, m2).
+
+    >>> acceleration_system()[0][4, 4], acceleration_system()[0][0, 4]
+    (0, -2*(x1(t) - x2(t)))
+    """
+    unknowns = [*_q_ddot, ex1.lam]
+    equations = [eq.lhs - eq.rhs for eq in equations_of_motion()]
+    equations.append(constraint().diff(t, 2))
+    A, b = sp.linear_eq_to_matrix([sp.expand(e) for e in equations], unknowns)
+    return sp.ImmutableMatrix(A.applyfunc(sp.factor)), sp.ImmutableMatrix(
+        b.applyfunc(sp.factor))
 
 
 @cache

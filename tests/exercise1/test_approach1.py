@@ -96,3 +96,112 @@ def test_scalars_in_floats_out():
     # free spin about the centre of mass: particle 1 accelerates towards it, ω² h m2/(m1+m2)
     assert a["x1_ddot"] == pytest.approx(2.0**2 * 0.5)
     assert a["theta_ddot"] == pytest.approx(0.0)
+
+
+# --------------------------------------------------------------------------- the steps shown
+def _plain_function(expr):
+    """A numpy function of (m1, m2, h, g, state..., forces...) of a lib expression."""
+    from lib.exercise1 import system
+    from lib.symbols import to_plain
+
+    return system.lambdify_plain([to_plain(sp.sympify(expr), approach1.COORDINATES)])
+
+
+def _mechanics_particles():
+    """The two particles set up again in sympy.physics.mechanics (independently of lib), their
+    points' velocities in the frame N, and the frame."""
+    import sympy.physics.mechanics as me
+
+    from tests.exercise1 import reference as ref
+
+    N = me.ReferenceFrame("N")
+    O = me.Point("O")
+    O.set_vel(N, 0)
+    p1 = O.locatenew("P1", ref.x1 * N.x + ref.y1 * N.y)
+    p2 = p1.locatenew("P2", ref.h * sp.cos(ref.theta) * N.x + ref.h * sp.sin(ref.theta) * N.y)
+    for p in (p1, p2):
+        p.set_vel(N, p.pos_from(O).dt(N))
+    return N, O, p1, p2
+
+
+def _at_random_states(ref_expr, n=200):
+    """ref_expr (in tests.exercise1.reference's symbols) at n random states."""
+    from tests.exercise1 import reference as ref
+
+    rng = np.random.default_rng(11)
+    params, state, forces = random_inputs(rng, n)
+    q = [state[k] for k in ("x1", "y1", "theta")]
+    u = [state[k] for k in ("x1_dot", "y1_dot", "theta_dot")]
+    compiled = ref._compile([ref_expr], [ref.x1, ref.y1, ref.theta])
+    (value,) = compiled(*reference_inputs(params, state, forces), *q, *u)
+    return (params, state, forces), np.broadcast_to(value, (n,))
+
+
+def _lib_at(expr, inputs):
+    from lib.exercise1 import system
+
+    (value,) = _plain_function(expr)(*system.numeric_inputs(*inputs))
+    return value
+
+
+def test_kinetic_and_potential_energy_match_sympy_mechanics():
+    import sympy.physics.mechanics as me
+
+    from tests.exercise1 import reference as ref
+
+    N, O, p1, p2 = _mechanics_particles()
+    b1, b2 = me.Particle("b1", p1, ref.m1), me.Particle("b2", p2, ref.m2)
+    inputs, T = _at_random_states(me.kinetic_energy(N, b1, b2))
+    assert relative_error(_lib_at(approach1.kinetic_energy(), inputs), T) < 1e-10
+    V = ref.g * (ref.m1 * p1.pos_from(O).dot(N.y) + ref.m2 * p2.pos_from(O).dot(N.y))
+    inputs, V = _at_random_states(V)
+    assert relative_error(_lib_at(approach1.potential_energy(), inputs), V) < 1e-10
+    assert sp.simplify(approach1.kinetic_energy() - approach1.potential_energy()
+                       - approach1.lagrangian()) == 0
+
+
+def test_virtual_work_gives_kanes_generalized_active_forces():
+    # Kane: Q_r = Σ (∂v_i/∂u_r) · F_i with the partial velocities of sympy.physics.mechanics
+    import sympy.physics.mechanics as me
+
+    from tests.exercise1 import reference as ref
+
+    N, _, p1, p2 = _mechanics_particles()
+    speeds = [q.diff(me.dynamicsymbols._t) for q in (ref.x1, ref.y1, ref.theta)]
+    f1 = ref.f1x * N.x + ref.f1y * N.y
+    f2 = ref.f2x * N.x + ref.f2y * N.y
+    partials = me.partial_velocity([p1.vel(N), p2.vel(N)], speeds, N)
+    work = approach1.virtual_work()
+    for r, delta in enumerate(approach1.VIRTUAL_DISPLACEMENTS):
+        kane = partials[0][r].dot(f1) + partials[1][r].dot(f2)
+        inputs, expected = _at_random_states(kane)
+        assert relative_error(_lib_at(work.coeff(delta), inputs), expected) < 1e-10
+        assert sp.expand(work.coeff(delta) - approach1.generalized_forces()[r]) == 0
+
+
+def test_manipulator_equation_holds_on_lagranges_method_accelerations():
+    # M q̈ + C q̇ + g = Q with q̈ from sympy.physics.mechanics at random states
+    from lib.exercise1 import system
+
+    params, state, forces = random_inputs(RNG, 200)
+    q = [state[k] for k in ("x1", "y1", "theta")]
+    u = [state[k] for k in ("x1_dot", "y1_dot", "theta_dot")]
+    q_ddot = generalized_rhs()(*reference_inputs(params, state, forces), *q, *u)
+    qd = sp.Matrix(approach1.COORDINATES).diff(t)
+    lhs = (approach1.mass_matrix() * qd.diff(t) + approach1.coriolis_matrix() * qd
+           + approach1.gravity_terms() - approach1.generalized_forces())
+    accelerations = dict(zip(("x1_ddot", "y1_ddot", "theta_ddot"), q_ddot, strict=True))
+    for row in lhs:
+        for k in range(0, 200, 20):
+            at = ({key: v[k] for key, v in params.items()}, {key: v[k] for key, v in state.items()},
+                  {key: v[:, k] for key, v in forces.items()})
+            value = system.substitute(row, *at, {n: a[k] for n, a in accelerations.items()})
+            assert abs(value) < 1e-9 * max(1.0, float(np.max(np.abs(q_ddot[0]))))
+
+
+def test_coriolis_matrix_makes_mdot_minus_2c_skew_symmetric():
+    qd = sp.Matrix(approach1.COORDINATES).diff(t)
+    C = approach1.coriolis_matrix()
+    assert sp.expand(C * qd - approach1.velocity_terms()) == sp.zeros(3, 1)
+    N = approach1.mass_matrix().diff(t) - 2 * C
+    assert sp.expand(N + N.T) == sp.zeros(3, 3)

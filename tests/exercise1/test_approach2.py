@@ -339,3 +339,61 @@ def test_baumgarte_terms_vanish_on_the_constraint_and_pull_back_off_it():
     stretched = on | {"x2": 1.1, "y2_dot": 0.0}
     pulled = approach2.cartesian_accelerations(params, stretched, none, alpha=0.0, beta=4.0)
     assert pulled["x2_ddot"] < 0 < pulled["x1_ddot"]  # the stabilization shortens the rod
+
+
+# --------------------------------------------------------------------------- the steps shown
+def _reference_points(n=40, seed=21):
+    """n random (params, state, forces) with the references' accelerations and λ at each."""
+    rng = np.random.default_rng(seed)
+    params, state, forces = random_inputs(rng, n)
+    for i in range(n):
+        p, st = {k: v[i] for k, v in params.items()}, {k: v[i] for k, v in state.items()}
+        f = {k: tuple(v[:, i]) for k, v in forces.items()}
+        yield p, st, f, dict(zip(CARTESIAN_KEYS, _reference(p, st, f), strict=True))
+
+
+def test_constraint_jacobian_is_the_gradient_of_c():
+    d = [ex1.x1 - ex1.x2, ex1.y1 - ex1.y2]
+    expected = sp.Matrix([[2 * d[0], 2 * d[1], -2 * d[0], -2 * d[1]]])
+    assert sp.expand(approach2.constraint_jacobian() - expected) == sp.zeros(1, 4)
+    # and it maps the rates: ċ = G q̇
+    q_dot = sp.Matrix(approach2.COORDINATES).diff(t)
+    assert sp.expand((approach2.constraint_jacobian() * q_dot)[0]
+                     - approach2.constraint_rate()) == 0
+
+
+def test_multiplier_equation_holds_for_lagranges_method_lambda():
+    eq = approach2.multiplier_equation()
+    assert sp.expand(eq.lhs).coeff(ex1.lam) != 0
+    for p, st, f, a in _reference_points():
+        value = system.substitute(eq.lhs - eq.rhs, p, st, f, {"lam": a["lam"]})
+        assert abs(value) < 1e-9 * max(1.0, abs(a["lam"]))
+
+
+def test_rod_tension_is_minus_2h_lambda_of_lagranges_method():
+    for p, st, f, a in _reference_points():
+        S = system.substitute(approach2.rod_tension(), p, st, f)
+        assert S == pytest.approx(-2 * p["h"] * a["lam"], rel=1e-10, abs=1e-10)
+
+
+def test_equations_with_tension_hold_on_the_true_motion():
+    S = approach2.ROD_TENSION
+    for p, st, f, a in _reference_points(n=5):
+        tension = -2 * p["h"] * a["lam"]  # the reference's λ, not lib's
+        for eq in approach2.equations_with_tension():
+            residual = system.substitute(sp.Matrix(eq.lhs - eq.rhs).subs(S, tension), p, st, f, a)
+            assert np.max(np.abs(residual)) < 1e-9
+
+
+def test_acceleration_system_solves_to_lagranges_method():
+    A, b = approach2.acceleration_system()
+    assert A == A.subs(ex1.lam, 0) and A[4, 4] == 0
+    masses = sp.diag(ex1.m1, ex1.m1, ex1.m2, ex1.m2)
+    G = approach2.constraint_jacobian()
+    assert sp.expand(A[:4, :4] - masses) == sp.zeros(4, 4)
+    assert sp.expand(A[4, :4] - G) == sp.zeros(1, 4)
+    assert sp.expand(A[:4, 4] + G.T) == sp.zeros(4, 1)
+    for p, st, f, a in _reference_points(n=10):
+        x = np.linalg.solve(system.substitute(A, p, st, f), system.substitute(b, p, st, f))
+        expected = [a[k] for k in CARTESIAN_KEYS]
+        assert relative_error(x.ravel(), expected) < 1e-10

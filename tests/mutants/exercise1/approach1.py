@@ -38,4 +38,24 @@ MUTANTS = [
         "return sp.factor(sp.trigsimp(mass_matrix().det()))",
         "return sp.factor(mass_matrix().det())",
     ),
+    (
+        "Christoffel symbols with the wrong sign of ∂M_jk/∂q_i",
+        "+ M[i, k].diff(_q[j]) - M[j, k].diff(_q[i])) * _q_dot[k] / 2",
+        "+ M[i, k].diff(_q[j]) + M[j, k].diff(_q[i])) * _q_dot[k] / 2",
+    ),
+    (
+        "δW with δq2 = δq1: f2 does no virtual work through δθ",
+        "ex1.f2.T * coordinate_jacobian(2) * delta",
+        "ex1.f2.T * coordinate_jacobian(1) * delta",
+    ),
+    (
+        "T without the spin term ½ m2 h² θ̇²",
+        "return translation + coupling + spin",
+        "return translation + coupling",
+    ),
+    (
+        "V with y2 = y1: the rod's sin θ term lost",
+        "return sp.factor(V.coeff(ex1.y1)) * ex1.y1 + sp.expand(V - V.coeff(ex1.y1) * ex1.y1)",
+        "return sp.factor(V.coeff(ex1.y1)) * ex1.y1",
+    ),
 ]

@@ -38,4 +38,24 @@ MUTANTS = [
         "zip(vector_equations(), rod_force(), (1, -1), strict=True)",
         "zip(vector_equations(), rod_force(), (1, 1), strict=True)",
     ),
+    (
+        "λ's equation with |q1 − q2|² = 1 instead of h²",
+        "return sp.Eq(forces + coefficient * ex1.h**2 * ex1.lam, constraint_acceleration().rhs)",
+        "return sp.Eq(forces + coefficient * ex1.lam, constraint_acceleration().rhs)",
+    ),
+    (
+        "the tension S = +2hλ (compression counted positive)",
+        "sp.factor(sp.together(-2 * ex1.h * lam))",
+        "sp.factor(sp.together(2 * ex1.h * lam))",
+    ),
+    (
+        "the tension equations with λ = S/(2h)",
+        "along.subs(ex1.lam, -ROD_TENSION / (2 * ex1.h))",
+        "along.subs(ex1.lam, ROD_TENSION / (2 * ex1.h))",
+    ),
+    (
+        "index reduction stopped at ċ = 0 (no accelerations in the fifth row)",
+        "equations.append(constraint().diff(t, 2))",
+        "equations.append(constraint().diff(t))",
+    ),
 ]
