@@ -5,6 +5,8 @@
   ground hatching, links, centres of mass
 - :mod:`lib.book.figures`           the homework's two figures (the two-mass system, the
   four-bar)
+- :mod:`lib.book.diagrams`          the explanatory diagrams: constraint force, twist, free-body
+  diagrams, the four-bar's special positions
 - :mod:`lib.book.fourbar_plots`     the four-bar's drawings and curves over a revolution
 - :mod:`lib.book.animation`         the four-bar in motion, as a self-contained JavaScript
   animation (``FuncAnimation`` → ``to_jshtml``)
