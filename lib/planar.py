@@ -14,6 +14,12 @@ Conventions (the homework's, used in every chapter):
 - The **spatial inertia** of a body of mass m, centre of mass c and centroidal moment of inertia
   I_c is ``M = [[m I₂, m J c], [(m J c)ᵀ, I_c + m cᵀc]]``, so that ``T = ½ Vᵀ M V`` and the
   spatial momentum is ``M V``. Newton–Euler: ``d/dt (M V) = F`` with ``F`` the total wrench.
+- A **frame** (rigid transform) is a rotation angle α and a translation p: a point with
+  coordinates y in the frame has the coordinates ``x = R(α) y + p`` in the fixed one. The
+  **adjoint map** ``Ad = [[R, −J p], [0, 1]]`` (:func:`adjoint`) takes a twist written in the
+  frame to the same motion's twist in the fixed frame; :func:`wrench_adjoint` does the same for
+  wrenches. Modern Robotics (Lynch & Park, §3.3) orders twists ``(ω, v)``; in that order the
+  same map is ``[[1, 0], [−J p, R]]``, the plane's part of its ``[[R, 0], [[p] R, R]]``.
 
 Every function accepts sympy values (then it returns sympy matrices and expressions) or numbers
 and numpy arrays (then it returns numpy arrays). Numeric vectors may carry a batch: a vector is
@@ -37,6 +43,8 @@ import sympy as sp
 __all__ = [
     "J",
     "ad",
+    "adjoint",
+    "body_twist",
     "cross",
     "kinetic_energy",
     "momentum_rate",
@@ -44,12 +52,14 @@ __all__ = [
     "point_mass_inertia",
     "point_velocity",
     "power",
+    "rotation",
     "spatial_inertia",
     "spatial_inertia_dot",
     "twist_from_point_velocity",
     "twist_hat",
     "weight_wrench",
     "wrench",
+    "wrench_adjoint",
 ]
 
 #: The rotation by +90°, J = [[0, −1], [1, 0]] (immutable sympy matrix; ``np.array(J, float)``
@@ -199,6 +209,81 @@ def ad(V):
     vx, vy, w = _components(V, 3, "V")
     zero = 0 * w
     return _matrix([[zero, -w, vy], [w, zero, -vx], [zero, zero, zero]], _symbolic(V))
+
+
+# --------------------------------------------------------------------------- frames
+def rotation(alpha):
+    """The rotation matrix ``R(α) = [[cos α, −sin α], [sin α, cos α]]`` (counter-clockwise).
+
+    >>> rotation(0.0)
+    array([[1., 0.],
+           [0., 1.]])
+    """
+    if _symbolic(alpha):
+        return sp.Matrix([[sp.cos(alpha), -sp.sin(alpha)], [sp.sin(alpha), sp.cos(alpha)]])
+    c, s = np.cos(alpha), np.sin(alpha)
+    return _matrix([[c, -s], [s, c]], False)
+
+
+def adjoint(alpha, p):
+    """The adjoint map ``Ad = [[R(α), −J p], [0, 1]]`` of the frame (α, p), on twists (v, ω):
+    ``V_fixed = Ad V_frame``.
+
+    V_frame is the body's twist in the frame's coordinates (v the velocity, in frame
+    coordinates, of the body point at the frame's origin); Ad V_frame is the same motion's twist
+    in the fixed frame: ``v_fixed = R v_frame − ω J p``, ``ω`` unchanged (angles add in the
+    plane). With the body's own frame it turns the **body twist** (:func:`body_twist`) into the
+    spatial twist. Modern Robotics (3.83–3.84) writes twists (ω, v) and
+    ``[Ad_T] = [[R, 0], [[p] R, R]]``; in the plane ``[p] R ω = −ω J p``, and reordered to
+    (v, ω) that is this matrix.
+
+    >>> adjoint(0.0, (1.0, 0.0)) @ [0.0, 0.0, 1.0]   # spinning about (1, 0): the origin moves down
+    array([ 0., -1.,  1.])
+    """
+    px, py = _components(p, 2, "p")
+    symbolic = _symbolic(alpha, p)
+    R = rotation(alpha)
+    zero, one = (sp.S.Zero, sp.S.One) if symbolic else (0.0 * px, 1.0 + 0.0 * px)
+    return _matrix([[R[0, 0], R[0, 1], py], [R[1, 0], R[1, 1], -px], [zero, zero, one]],
+                   symbolic)
+
+
+def wrench_adjoint(alpha, p):
+    """The dual of :func:`adjoint`, on wrenches (f, m): ``F_fixed = Ad⁻ᵀ F_frame`` with
+    ``Ad⁻ᵀ = [[R, 0], [(Rᵀ J p)ᵀ, 1]]``, that is ``f_fixed = R f``, ``m_fixed = m + p × (R f)``.
+
+    F_frame is a wrench in the frame's coordinates (moment about the frame's origin); the result
+    is the same wrench in the fixed frame (moment about the fixed origin). It keeps the power:
+    ``(Ad⁻ᵀ F)ᵀ (Ad V) = Fᵀ V``. Modern Robotics (3.95–3.98) writes wrenches (m, f) and maps the
+    other way, ``F_b = [Ad_{T_sb}]ᵀ F_s``; this matrix is the inverse of that transpose.
+
+    >>> wrench_adjoint(0.0, (2.0, 0.0)) @ [0.0, -1.0, 0.0]   # 1 N down at 2 m: −2 N·m
+    array([ 0., -1., -2.])
+    """
+    px, py = _components(p, 2, "p")
+    symbolic = _symbolic(alpha, p)
+    R = rotation(alpha)
+    zero, one = (sp.S.Zero, sp.S.One) if symbolic else (0.0 * px, 1.0 + 0.0 * px)
+    # m_fixed = m + p_x (R f)_y − p_y (R f)_x
+    row = [px * R[1, j] - py * R[0, j] for j in range(2)]
+    return _matrix([[R[0, 0], R[0, 1], zero], [R[1, 0], R[1, 1], zero], [*row, one]], symbolic)
+
+
+def body_twist(alpha, p_dot, omega):
+    """The **body twist** ``(Rᵀ ṗ, ω)`` of a body whose own frame (α, p) moves with ṗ while it
+    turns at ω = α̇: the velocity of the frame's origin written in the frame's axes, and ω.
+
+    Its spatial twist is ``adjoint(α, p) @ body_twist(α, ṗ, ω)``: Modern Robotics' V_s = [Ad] V_b.
+
+    >>> body_twist(np.pi / 2, (0.0, 1.0), 0.0).round(12) + 0.0  # along +y, the frame turned 90°
+    array([1., 0., 0.])
+    """
+    pdx, pdy = _components(p_dot, 2, "p_dot")
+    symbolic = _symbolic(alpha, p_dot, omega)
+    R = rotation(alpha)
+    vx = R[0, 0] * pdx + R[1, 0] * pdy
+    vy = R[0, 1] * pdx + R[1, 1] * pdy
+    return _vector([vx, vy, omega], symbolic)
 
 
 # --------------------------------------------------------------------------- inertia

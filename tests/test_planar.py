@@ -248,3 +248,109 @@ def test_numeric_functions_broadcast_over_a_batch():
 def test_bad_input_names_the_parameter(call, message):
     with pytest.raises(ValueError, match=message):
         call()
+
+
+# --------------------------------------------------------------------------- frames and Ad
+def _homogeneous(alpha, p):
+    """The 3×3 homogeneous matrix of the frame (α, p), written out (not lib's)."""
+    c, s = np.cos(alpha), np.sin(alpha)
+    return np.array([[c, -s, p[0]], [s, c, p[1]], [0.0, 0.0, 1.0]])
+
+
+def _hat(V):
+    vx, vy, w = V
+    return np.array([[0.0, -w, vx], [w, 0.0, vy], [0.0, 0.0, 0.0]])
+
+
+def test_rotation_turns_counter_clockwise():
+    for _ in range(10):
+        alpha = RNG.uniform(-np.pi, np.pi)
+        x = RNG.normal(size=2)
+        turned = planar.rotation(alpha) @ x
+        assert np.isclose(np.hypot(*turned), np.hypot(*x), rtol=0, atol=1e-13)
+        angle = np.arctan2(turned[1], turned[0]) - np.arctan2(x[1], x[0])
+        assert np.isclose(np.angle(np.exp(1j * (angle - alpha))), 0.0, atol=1e-12)
+    a = sp.Symbol("a")
+    assert planar.rotation(a) == rotation(a)
+
+
+def test_adjoint_maps_the_body_twist_to_the_spatial_twist_of_a_rigid_motion():
+    # The body's own frame is (θ(t), d(t)): the body point with body coordinates r is at
+    # R r + d. Its spatial twist is spatial_twist (from the point at the origin), its body
+    # twist is from the definition: Rᵀ times the velocity of the frame's origin, and θ̇.
+    for _ in range(8):
+        theta, d = rigid_motion()
+        V_s = spatial_twist(theta, d)
+        v_b = rotation(theta).T * d.diff(t)
+        V_b = sp.Matrix([*v_b, theta.diff(t)])
+        for t0 in RNG.uniform(-2, 2, 3):
+            alpha, p = float(theta.subs(t, t0)), at(d, t0)
+            V_b_now, V_s_now = at(V_b, t0), at(V_s, t0)
+            assert np.allclose(planar.adjoint(alpha, p) @ V_b_now, V_s_now, rtol=0, atol=1e-10)
+            from_lib = planar.body_twist(alpha, at(d.diff(t), t0), V_b_now[2])
+            assert np.allclose(from_lib, V_b_now, rtol=0, atol=1e-10)
+
+
+def test_adjoint_relates_the_twists_seen_in_two_frames_from_point_velocities():
+    # A moving body seen from a fixed frame B placed at (α, p): a point with B coordinates y
+    # is at x = R y + p. Each frame's twist is computed from the velocities of three body
+    # points in its own coordinates (ẏ = Rᵀ ẋ), by solving ẏ_i = ω J y_i + v for (v, ω).
+    Jn = np.array([[0.0, -1.0], [1.0, 0.0]])
+    for _ in range(20):
+        alpha, p = RNG.uniform(-np.pi, np.pi), RNG.normal(size=2)
+        R = np.array([[np.cos(alpha), -np.sin(alpha)], [np.sin(alpha), np.cos(alpha)]])
+        omega, centre = RNG.normal(), RNG.normal(size=2)  # the body spins about `centre`
+        points = RNG.normal(size=(3, 2))
+        x_dot = np.array([omega * Jn @ (x - centre) for x in points])
+
+        def twist_in(coords, vels):
+            A = np.vstack([np.column_stack([np.eye(2), Jn @ y]) for y in coords])
+            return np.linalg.lstsq(A, vels.reshape(-1), rcond=None)[0]
+
+        V_fixed = twist_in(points, x_dot)
+        V_B = twist_in((points - p) @ R, x_dot @ R)  # y = Rᵀ(x − p), ẏ = Rᵀ ẋ
+        assert np.allclose(planar.adjoint(alpha, p) @ V_B, V_fixed, rtol=0, atol=1e-10)
+
+
+def test_adjoint_is_the_conjugation_of_twist_hats_and_composes():
+    for _ in range(20):
+        a1, a2 = RNG.uniform(-np.pi, np.pi, 2)
+        p1, p2 = RNG.normal(size=2), RNG.normal(size=2)
+        V = RNG.normal(size=3)
+        T1 = _homogeneous(a1, p1)
+        assert np.allclose(_hat(planar.adjoint(a1, p1) @ V), T1 @ _hat(V) @ np.linalg.inv(T1),
+                           rtol=0, atol=1e-12)
+        T12 = T1 @ _homogeneous(a2, p2)
+        composed = planar.adjoint(np.arctan2(T12[1, 0], T12[0, 0]), T12[:2, 2])
+        assert np.allclose(composed, planar.adjoint(a1, p1) @ planar.adjoint(a2, p2),
+                           rtol=0, atol=1e-12)
+
+
+def test_wrench_adjoint_moves_a_force_and_keeps_the_power():
+    for _ in range(20):
+        alpha, p = RNG.uniform(-np.pi, np.pi), RNG.normal(size=2)
+        R = np.array([[np.cos(alpha), -np.sin(alpha)], [np.sin(alpha), np.cos(alpha)]])
+        f, y = RNG.normal(size=2), RNG.normal(size=2)  # a force f at y, in the frame's axes
+        F_frame = np.array([f[0], f[1], y[0] * f[1] - y[1] * f[0]])
+        fx, x = R @ f, R @ y + p  # the same force in the fixed frame, at the same point
+        F_fixed = np.array([fx[0], fx[1], x[0] * fx[1] - x[1] * fx[0]])
+        assert np.allclose(planar.wrench_adjoint(alpha, p) @ F_frame, F_fixed,
+                           rtol=0, atol=1e-12)
+        V = RNG.normal(size=3)
+        power_frame = F_frame @ V
+        power_fixed = (planar.wrench_adjoint(alpha, p) @ F_frame) @ (planar.adjoint(alpha, p) @ V)
+        assert np.isclose(power_fixed, power_frame, rtol=0, atol=1e-10)
+        assert np.allclose(planar.wrench_adjoint(alpha, p),
+                           np.linalg.inv(planar.adjoint(alpha, p)).T, rtol=0, atol=1e-12)
+
+
+def test_adjoint_symbolic_agrees_with_numeric():
+    a, px, py = sp.symbols("alpha p_x p_y", real=True)
+    values = {a: 0.7, px: -1.2, py: 0.4}
+    for function in (planar.adjoint, planar.wrench_adjoint):
+        symbolic = function(a, (px, py))
+        assert isinstance(symbolic, sp.MatrixBase)
+        numeric = function(0.7, (-1.2, 0.4))
+        assert np.allclose(np.array(symbolic.subs(values), dtype=float), numeric, atol=1e-14)
+    with pytest.raises(ValueError, match="p must have 2 components"):
+        planar.adjoint(0.0, (1.0, 2.0, 3.0))
