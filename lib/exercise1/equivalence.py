@@ -33,6 +33,10 @@ from lib.exercise1 import approach1, approach2, newton_euler
 from lib.symbols import ex1, t
 
 __all__ = [
+    "E_A",
+    "E_B",
+    "E_C",
+    "WRENCH",
     "Step",
     "a_implies_b",
     "a_implies_c",
@@ -50,6 +54,14 @@ _q_dot = _q.diff(t)
 _q_ddot = _q_dot.diff(t)
 _s, _c = sp.sin(ex1.theta), sp.cos(ex1.theta)
 
+#: Names of the residuals, for showing which rows a step combines: Approach 1's (x1, y1, θ),
+#: Approach 2's (x1, y1, x2, y2) and Newton–Euler's (force x, force y, moment about O) rows.
+E_A = sp.ImmutableMatrix([sp.Symbol(rf"E_{{a,{k}}}") for k in ("x_1", "y_1", r"\theta")])
+E_B = sp.ImmutableMatrix([sp.Symbol(rf"E_{{b,{k}}}") for k in ("x_1", "y_1", "x_2", "y_2")])
+E_C = sp.ImmutableMatrix([sp.Symbol(rf"E_{{c,{k}}}") for k in ("x", "y", r"\theta")])
+#: Names of a wrench's rows (force x, force y, moment about the origin).
+WRENCH = sp.ImmutableMatrix(sp.symbols(r"F_x F_y \tau_O"))
+
 
 @dataclass(frozen=True)
 class Step:
@@ -58,6 +70,22 @@ class Step:
     claim: str
     lhs: object
     rhs: object
+    #: What lhs is built from, in names (:data:`E_A`, :data:`E_B`, :data:`E_C`,
+    #: :data:`WRENCH`): which rows are combined with which factors. None for a step that
+    #: combines nothing.
+    combination: object = None
+    #: The names' values: substituting them into ``combination`` gives ``lhs``.
+    names: tuple = ()
+    #: A name for the right side, as a person writes it (LaTeX), or None.
+    rhs_name: str | None = None
+
+    @cached_property
+    def result(self):
+        """lhs simplified: what the combination comes to."""
+        value = sp.expand(sp.sympify(self.lhs))
+        if isinstance(value, sp.MatrixBase):
+            return sp.ImmutableMatrix(value.applyfunc(_simplify))
+        return _simplify(value)
 
     @cached_property
     def residual(self):
@@ -129,15 +157,17 @@ def b_implies_a(equations_b=None, q2_ddot=None) -> list[Step]:
     E_a = residuals(approach1.equations_of_motion())
     n = sp.Matrix([-_s, _c])  # across the rod
     rod = sp.Matrix([ex1.x1, ex1.y1]) - approach1.coordinate_map()
+    names = tuple(zip(E_B, E_b, strict=True))
     return [
         Step("The x equations of the two particles add up to Approach 1's x1 equation: the rod "
              "forces on the two particles cancel (Newton's third law).",
-             E_b[0] + E_b[2], E_a[0]),
+             E_b[0] + E_b[2], E_a[0], E_B[0] + E_B[2], names, "E_{a,x_1}"),
         Step("The y equations add up to Approach 1's y1 equation, gravity included.",
-             E_b[1] + E_b[3], E_a[1]),
+             E_b[1] + E_b[3], E_a[1], E_B[1] + E_B[3], names, "E_{a,y_1}"),
         Step("Particle 2's equations projected across the rod, times h, give Approach 1's θ "
              "equation.",
-             ex1.h * (n[0] * E_b[2] + n[1] * E_b[3]), E_a[2]),
+             ex1.h * (n[0] * E_b[2] + n[1] * E_b[3]), E_a[2],
+             ex1.h * (n[0] * E_B[2] + n[1] * E_B[3]), names, r"E_{a,\theta}"),
         Step("λ drops out of that projection: the rod force 2λ(q1 − q2) is along the rod, and "
              "(q1 − q2) is perpendicular to n = (−sin θ, cos θ).",
              sp.expand(n.dot(rod)), 0),
@@ -157,7 +187,8 @@ def tangent_projection(equations_b=None) -> list[Step]:
     grad_c = sp.Matrix([approach2.constraint()]).jacobian(list(ex1.cartesian)).T
     return [
         Step("The Jacobian of the coordinate map projects Approach 2's equations onto "
-             "Approach 1's: J_Qᵀ E_b = E_a.", J_Q.T * E_b, E_a),
+             "Approach 1's: J_Qᵀ E_b = E_a.", J_Q.T * E_b, E_a, J_Q.T * sp.Matrix(E_B),
+             tuple(zip(E_B, E_b, strict=True)), "E_a"),
         Step("The constraint's gradient is normal to the tangent space: J_Qᵀ ∇c = 0, so the "
              "constraint force λ ∇c does no virtual work and vanishes from the projection.",
              J_Q.T * grad_c.applyfunc(to_generalized), sp.zeros(3, 1)),
@@ -222,20 +253,25 @@ def c_implies_a(equations_c=None) -> list[Step]:
     E_a = residuals(approach1.equations_of_motion())
     T = twist_map()
     q1_cross = sp.Matrix([[ex1.y1, -ex1.x1]])  # row 3 of Tᵀ, apart from the 1
+    F, F_g = newton_euler.applied_wrench(), newton_euler.gravity_wrench()
+    names_c = tuple(zip(E_C, E_c, strict=True))
     return [
         Step("The twist is linear in the velocities: V = T(q) q̇.",
              newton_euler.twist(), T * _q_dot),
         Step("T is invertible for every configuration.", T.det(), 1),
         Step("Virtual power: the applied forces' wrench, mapped by Tᵀ, is Approach 1's "
              "generalized force, Tᵀ F = Q.",
-             T.T * newton_euler.applied_wrench(), approach1.generalized_forces()),
+             T.T * F, approach1.generalized_forces(), T.T * sp.Matrix(WRENCH),
+             tuple(zip(WRENCH, F, strict=True)), "Q"),
         Step("Gravity's wrench maps to minus Approach 1's gravity terms, Tᵀ F_g = −∂V/∂q.",
-             T.T * newton_euler.gravity_wrench(), -approach1.gravity_terms()),
+             T.T * F_g, -approach1.gravity_terms(), T.T * sp.Matrix(WRENCH),
+             tuple(zip(WRENCH, F_g, strict=True)), r"-\partial V/\partial q"),
         Step("So Tᵀ times the Newton–Euler equations is Approach 1's equations.",
-             T.T * E_c, E_a),
+             T.T * E_c, E_a, T.T * sp.Matrix(E_C), names_c, "E_a"),
         Step("Its third row, written out: the moment about the origin minus q1 × (the force "
              "balance) is the moment about particle 1 — Approach 1's θ equation.",
-             E_c[2] + (q1_cross * sp.Matrix(E_c[:2]))[0], E_a[2]),
+             E_c[2] + (q1_cross * sp.Matrix(E_c[:2]))[0], E_a[2],
+             E_C[2] + (q1_cross * sp.Matrix(E_C[:2]))[0], names_c, r"E_{a,\theta}"),
     ]
 
 
@@ -249,7 +285,8 @@ def a_implies_c(equations_a=None) -> list[Step]:
     T_inv_T = twist_map().inv().T
     return [
         Step("T⁻ᵀ exists (det T = 1) and undoes the projection: T⁻ᵀ E_a = E_c.",
-             T_inv_T * E_a, E_c),
+             T_inv_T * E_a, E_c, T_inv_T * sp.Matrix(E_A), tuple(zip(E_A, E_a, strict=True)),
+             "E_c"),
         Step("In words: rows 1 and 2 are unchanged (the force balance), and row 3 adds back "
              "q1 × (the force balance) to turn the moment about particle 1 into the moment "
              "about the origin.", T_inv_T, sp.Matrix([[1, 0, 0], [0, 1, 0],

@@ -32,9 +32,12 @@ from lib.symbols import ex1, t, to_plain
 
 __all__ = [
     "COORDINATES",
+    "NAMES",
     "TWIST_RATE",
     "accelerations",
     "applied_wrench",
+    "body_frame",
+    "body_frame_equations",
     "centre_of_mass",
     "centroidal_inertia",
     "coadjoint_term",
@@ -43,16 +46,22 @@ __all__ = [
     "gravity_wrench",
     "kinetic_energy",
     "momentum_rate",
+    "momentum_rate_named",
+    "name_definitions",
     "particle_positions",
     "particle_velocities",
     "point_mass_inertias",
     "spatial_inertia",
     "spatial_inertia_com_form",
+    "spatial_inertia_named",
     "spatial_inertia_rate",
     "spatial_inertia_rate_com_form",
     "twist",
     "twist_rate",
+    "unname",
     "wrench",
+    "wrench_named",
+    "written_with_total_mass",
 ]
 
 #: Approach 1's coordinates, in which the equations are finally written and evaluated.
@@ -71,6 +80,14 @@ _theta_dot = ex1.theta.diff(t)
 _theta_ddot = ex1.theta.diff(t, 2)
 _Q_DDOT = (ex1.x1.diff(t, 2), ex1.y1.diff(t, 2), _theta_ddot)
 _FORCES = (ex1.f1x, ex1.f1y, ex1.f2x, ex1.f2y, ex1.g)
+
+_m = sp.Symbol("m", positive=True)
+_c_x, _c_y = dynamicsymbols("c_x c_y", real=True)
+_I_O = dynamicsymbols("I_O", positive=True)
+#: The names a person gives the sums that recur (:func:`name_definitions` says what each
+#: stands for): the total mass m, the centre of mass c = (c_x, c_y), the moment of inertia
+#: about the origin I_O, and the twist's linear part (v_x, v_y).
+NAMES = {"m": _m, "c_x": _c_x, "c_y": _c_y, "I_O": _I_O, "v_x": _v_x, "v_y": _v_y}
 
 
 def _tidy(expr, unknowns=()):
@@ -254,6 +271,101 @@ def wrench(cartesian: bool = False) -> sp.ImmutableMatrix:
     Matrix([[f_1x + f_2x, f_1y + f_2y - g*(m1 + m2)]])
     """
     return _matrix(applied_wrench(cartesian) + gravity_wrench(cartesian), _FORCES)
+
+
+# --------------------------------------------------------------------------- named form
+def name_definitions(cartesian: bool = False) -> dict:
+    """What each of :data:`NAMES` stands for: m = m1 + m2, c = (m1 q1 + m2 q2)/m,
+    I_O = m1 |q1|² + m2 |q2|², and (v_x, v_y) = q̇1 − θ̇ J q1 (:func:`twist`).
+
+    >>> name_definitions()[NAMES["m"]]
+    m1 + m2
+    """
+    q1, q2 = particle_positions(cartesian)
+    c = centre_of_mass(cartesian)
+    V = twist()
+    return {_m: ex1.m1 + ex1.m2, _c_x: c[0], _c_y: c[1],
+            _I_O: sp.expand(ex1.m1 * q1.dot(q1) + ex1.m2 * q2.dot(q2)),
+            _v_x: V[0], _v_y: V[1]}
+
+
+def unname(expr, cartesian: bool = False):
+    """``expr`` with the names of :data:`NAMES` replaced by what they stand for
+    (:func:`name_definitions`), their rates first; v̇ stays v̇, as in
+    :data:`TWIST_RATE`."""
+    definitions = name_definitions(cartesian)
+    rates = {_c_x.diff(t): definitions[_c_x].diff(t), _c_y.diff(t): definitions[_c_y].diff(t),
+             _I_O.diff(t): definitions[_I_O].diff(t)}
+    kept = {d: sp.Dummy() for d in TWIST_RATE[:2]}
+    expr = sp.sympify(expr).subs(rates).subs(kept).subs(definitions)
+    return expr.subs({dummy: d for d, dummy in kept.items()})
+
+
+@cache
+def spatial_inertia_named() -> sp.ImmutableMatrix:
+    """M in the names: ``[[m, 0, −m c_y], [0, m, m c_x], [−m c_y, m c_x, I_O]]``, the
+    :func:`lib.planar.spatial_inertia` of mass m at c whose corner is I_O = I_c + m |c|²."""
+    I_c = _I_O - _m * (_c_x**2 + _c_y**2)
+    return sp.ImmutableMatrix(sp.expand(planar.spatial_inertia(_m, (_c_x, _c_y), I_c)))
+
+
+@cache
+def momentum_rate_named() -> sp.ImmutableMatrix:
+    """d/dt (M V) = M V̇ + Ṁ V in the names, V = (v_x, v_y, θ̇); Ṁ is the time derivative of
+    :func:`spatial_inertia_named` (m is constant; c and I_O move)."""
+    M = sp.Matrix(spatial_inertia_named())
+    V = sp.Matrix([_v_x, _v_y, _theta_dot])
+    rate = M * sp.Matrix(TWIST_RATE) + M.diff(t) * V
+    return sp.ImmutableMatrix(rate.applyfunc(sp.expand))
+
+
+@cache
+def wrench_named(cartesian: bool = True) -> sp.ImmutableMatrix:
+    """F in the names: the applied forces at q1 and q2, and the total weight m g acting at the
+    centre of mass c, ``(f1 + f2 − m g e_y, q1 × f1 + q2 × f2 − m g c_x)``."""
+    q1, q2 = particle_positions(cartesian)
+    F = (planar.wrench(ex1.f1, q1) + planar.wrench(ex1.f2, q2)
+         + planar.weight_wrench(_m, (_c_x, _c_y), ex1.g))
+    return sp.ImmutableMatrix(sp.Matrix(F).applyfunc(sp.expand))
+
+
+def written_with_total_mass(expr):
+    """``expr`` with m1 = m − m2, expanded: every m1 + m2 written as m (for display; the
+    result is ``expr`` again once m = m1 + m2)."""
+    return sp.sympify(expr).subs(ex1.m1, _m - ex1.m2).expand()
+
+
+# --------------------------------------------------------------------------- body frame
+@cache
+def body_frame() -> dict:
+    """The rod's own frame, at particle 1 with its x-axis along the rod (angle θ, origin q1),
+    and what lives in it (Modern Robotics' body-frame quantities, in the book's (v, ω) order):
+
+    - ``"Ad"``: :func:`lib.planar.adjoint` of the frame, with V = Ad V_b;
+    - ``"V_b"``: the body twist (Rᵀ q̇1, θ̇) (:func:`lib.planar.body_twist`);
+    - ``"G_b"``: the spatial inertia in the frame, Adᵀ M Ad — constant: m at the centre of
+      mass (m2 h/m, 0) of the frame, and m2 h² about particle 1;
+    - ``"F_b"``: the wrench in the frame, Adᵀ F (the inverse of
+      :func:`lib.planar.wrench_adjoint`), moment about particle 1.
+    """
+    Ad = sp.Matrix(planar.adjoint(ex1.theta, _q1))
+    V_b = sp.Matrix(planar.body_twist(ex1.theta, _q1_dot, _theta_dot))
+    G_b = (Ad.T * sp.Matrix(spatial_inertia()) * Ad).applyfunc(
+        lambda e: sp.factor(sp.trigsimp(sp.expand(e))))
+    F_b = (Ad.T * sp.Matrix(wrench())).applyfunc(lambda e: _tidy(e, _FORCES))
+    return {"Ad": sp.ImmutableMatrix(Ad), "V_b": sp.ImmutableMatrix(V_b),
+            "G_b": sp.ImmutableMatrix(G_b), "F_b": sp.ImmutableMatrix(F_b)}
+
+
+@cache
+def body_frame_equations() -> sp.ImmutableMatrix:
+    """Modern Robotics' body-frame Newton–Euler, ``G_b V̇_b − ad_{V_b}ᵀ G_b V_b − F_b``, with
+    V̇_b in Approach 1's accelerations: the residual, a column of three. It is Adᵀ times the
+    spatial equations :func:`equations_in_generalized_accelerations` (tests check it)."""
+    frame = body_frame()
+    V_b, G_b = sp.Matrix(frame["V_b"]), sp.Matrix(frame["G_b"])
+    lhs = planar.momentum_rate(G_b, V_b, V_b.diff(t))
+    return _matrix(sp.Matrix(lhs) - sp.Matrix(frame["F_b"]), _Q_DDOT)
 
 
 # --------------------------------------------------------------------------- Newton–Euler

@@ -95,3 +95,25 @@ def test_step_residual_is_the_simplified_difference():
                             1 - sp.cos(ex1.theta) ** 2)
     assert step.holds
     assert not equivalence.Step("False.", ex1.h, 2 * ex1.h).holds
+
+
+@pytest.mark.parametrize("name", PROOFS)
+def test_each_shown_combination_is_the_one_computed(name):
+    names = {*equivalence.E_A, *equivalence.E_B, *equivalence.E_C, *equivalence.WRENCH}
+    combined = 0
+    for step in PROOFS[name]():
+        if step.combination is None:
+            continue
+        combined += 1
+        combination = sp.sympify(step.combination)
+        assert combination.free_symbols & names, step.claim
+        assert {name for name, _ in step.names} <= names
+        difference = sp.expand(combination.subs(dict(step.names)) - sp.sympify(step.lhs))
+        zero = difference.is_zero_matrix if isinstance(difference, sp.MatrixBase) else (
+            difference == 0)
+        assert zero, step.claim
+        # and what it comes to is the right side
+        result = sp.sympify(step.result) - sp.sympify(step.rhs)
+        result = sp.simplify(result)
+        assert (result.is_zero_matrix if isinstance(result, sp.MatrixBase) else result == 0)
+    assert combined >= (0 if name == "a_implies_b" else 1)

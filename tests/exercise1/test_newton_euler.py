@@ -241,3 +241,66 @@ def test_missing_keys_list_the_expected_ones():
     del forces["f2"]
     with pytest.raises(ValueError, match=r"forces must have exactly the keys .*missing \['f2'\]"):
         ne.accelerations(params, state, forces)
+
+
+# --------------------------------------------------------------------------- named form
+def _unname(expr):
+    """The names replaced by their meanings, written out here (rates first)."""
+    N = ne.NAMES
+    m = ex1.m1 + ex1.m2
+    c = (ex1.m1 * Q1 + ex1.m2 * Q2) / m
+    I_O = ex1.m1 * Q1.dot(Q1) + ex1.m2 * Q2.dot(Q2)
+    v = Q1.diff(t) - ex1.theta.diff(t) * sp.Matrix([-Q1[1], Q1[0]])
+    vx_dot, vy_dot = sp.Dummy(), sp.Dummy()
+    expr = sp.sympify(expr).subs({N["c_x"].diff(t): c[0].diff(t), N["c_y"].diff(t): c[1].diff(t),
+                                  N["I_O"].diff(t): I_O.diff(t),
+                                  N["v_x"].diff(t): vx_dot, N["v_y"].diff(t): vy_dot})
+    expr = expr.subs({N["m"]: m, N["c_x"]: c[0], N["c_y"]: c[1], N["I_O"]: I_O,
+                      N["v_x"]: v[0], N["v_y"]: v[1]})
+    return expr.subs({vx_dot: ne.TWIST_RATE[0], vy_dot: ne.TWIST_RATE[1]})
+
+
+def test_the_named_forms_are_the_spatial_inertia_the_momentum_rate_and_the_wrench():
+    assert _zero(_unname(ne.spatial_inertia_named()) - ne.spatial_inertia())
+    assert _zero(_unname(ne.momentum_rate_named()) - ne.momentum_rate())
+    # the total weight acting at the centre of mass has the two weights' wrench
+    assert _zero(_unname(ne.wrench_named(cartesian=False)) - ne.wrench())
+    definitions = ne.name_definitions()
+    assert _zero(sp.Matrix([definitions[ne.NAMES[k]] for k in ("v_x", "v_y")])
+                 - sp.Matrix(ne.twist()[:2]))
+
+
+def test_written_with_total_mass_changes_nothing_but_the_writing():
+    for eq in ne.equations_in_generalized_accelerations():
+        shown = ne.written_with_total_mass(eq.lhs - eq.rhs)
+        assert ex1.m1 not in shown.free_symbols
+        assert _zero(shown.subs(ne.NAMES["m"], ex1.m1 + ex1.m2) - (eq.lhs - eq.rhs))
+
+
+# --------------------------------------------------------------------------- body frame
+def test_body_twist_mapped_by_Ad_is_the_spatial_twist_and_G_b_is_constant():
+    frame = ne.body_frame()
+    assert _zero(sp.Matrix(frame["Ad"]) * sp.Matrix(frame["V_b"]) - sp.Matrix(ne.twist()))
+    G_b = sp.Matrix(frame["G_b"])
+    assert G_b.free_symbols <= {ex1.m1, ex1.m2, ex1.h}  # the inertia is constant in the body
+    # its kinetic energy is the particles' (written out here, not lib's)
+    V_b = sp.Matrix(frame["V_b"])
+    T = ex1.m1 * Q1.diff(t).dot(Q1.diff(t)) / 2 + ex1.m2 * Q2.diff(t).dot(Q2.diff(t)) / 2
+    assert _zero((V_b.T * G_b * V_b)[0] / 2 - T)
+    # in the rod's frame particle 2 sits at (h, 0): the moment of inertia about particle 1
+    assert _zero(G_b[2, 2] - ex1.m2 * ex1.h**2)
+
+
+def test_body_frame_equations_hold_on_the_reference_motion_and_give_approach1s_theta_row():
+    params, state, forces = random_inputs(RNG, 50)
+    q = [state[k] for k in ("x1", "y1", "theta")]
+    u = [state[k] for k in ("x1_dot", "y1_dot", "theta_dot")]
+    a = generalized_rhs()(*reference_inputs(params, state, forces), *q, *u)
+    rows = [sp.Eq(e, 0) for e in ne.body_frame_equations()]
+    values = _residuals(rows)(*(params[k] for k in ("m1", "m2", "h", "g")), *q, *u,
+                              *forces["f1"], *forces["f2"], *a)
+    for value in values:
+        assert np.max(np.abs(value)) < 1e-9
+    # the body frame's moment is about particle 1: its row 3 is Approach 1's θ equation
+    theta_row = approach1.equations_of_motion()[2]
+    assert _zero(ne.body_frame_equations()[2] - (theta_row.lhs - theta_row.rhs))

@@ -10,8 +10,8 @@ MUTANTS = [
     ),
     (
         "x sum with particle 2's y equation",
-        "E_b[0] + E_b[2], E_a[0]),",
-        "E_b[0] + E_b[3], E_a[0]),",
+        "E_b[0] + E_b[2], E_a[0], E_B[0] + E_B[2]",
+        "E_b[0] + E_b[3], E_a[0], E_B[0] + E_B[2]",
     ),
     (
         "λ defined without the factor 2",
@@ -32,5 +32,15 @@ MUTANTS = [
         "every step holds",
         "return bool(r.is_zero_matrix) if isinstance(r, sp.MatrixBase) else r == 0",
         "return True",
+    ),
+    (
+        "the combination shown is not the one computed (x2's row for y2's)",
+        "E_B[1] + E_B[3], names,",
+        "E_B[1] + E_B[2], names,",
+    ),
+    (
+        "the shown third row of Tᵀ E_c with the wrong sign of q1 ×",
+        "E_C[2] + (q1_cross * sp.Matrix(E_C[:2]))[0], names_c,",
+        "E_C[2] - (q1_cross * sp.Matrix(E_C[:2]))[0], names_c,",
     ),
 ]

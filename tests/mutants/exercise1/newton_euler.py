@@ -25,8 +25,8 @@ MUTANTS = [
     ),
     (
         "moment of f2 taken with particle 1's arm",
-        "planar.wrench(ex1.f2, q2)",
-        "planar.wrench(ex1.f2, q1)",
+        "planar.wrench(ex1.f2, q2), _FORCES)",
+        "planar.wrench(ex1.f2, q1), _FORCES)",
     ),
     (
         "back-substitution q̈1 = v̇ + θ̈ J q1 − θ̇ J q̇1",
@@ -52,5 +52,35 @@ MUTANTS = [
         "Ṁ's corner without its factor 2",
         "corner = 2 * ex1.m1 * q1.dot(q1.diff(t)) + 2 * ex1.m2 * q2.dot(q2.diff(t))",
         "corner = ex1.m1 * q1.dot(q1.diff(t)) + ex1.m2 * q2.dot(q2.diff(t))",
+    ),
+    (
+        "named M with corner I_O + m|c|² (I_O taken for I_c)",
+        "I_c = _I_O - _m * (_c_x**2 + _c_y**2)",
+        "I_c = _I_O",
+    ),
+    (
+        "named momentum rate without Ṁ V",
+        "rate = M * sp.Matrix(TWIST_RATE) + M.diff(t) * V",
+        "rate = M * sp.Matrix(TWIST_RATE)",
+    ),
+    (
+        "the total weight put at particle 1 instead of the centre of mass",
+        "planar.weight_wrench(_m, (_c_x, _c_y), ex1.g))",
+        "planar.weight_wrench(_m, q1, ex1.g))",
+    ),
+    (
+        "the body frame turned the wrong way (Ad of −θ)",
+        "Ad = sp.Matrix(planar.adjoint(ex1.theta, _q1))",
+        "Ad = sp.Matrix(planar.adjoint(-ex1.theta, _q1))",
+    ),
+    (
+        "the body wrench mapped by Ad⁻¹ (the twists' map) instead of Adᵀ",
+        "F_b = (Ad.T * sp.Matrix(wrench()))",
+        "F_b = (Ad.inv() * sp.Matrix(wrench()))",
+    ),
+    (
+        "written_with_total_mass with m1 = m + m2",
+        "return sp.sympify(expr).subs(ex1.m1, _m - ex1.m2).expand()",
+        "return sp.sympify(expr).subs(ex1.m1, _m + ex1.m2).expand()",
     ),
 ]
