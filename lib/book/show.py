@@ -11,11 +11,14 @@ typesets in the live notebook and in the HTML book alike.
 
 from __future__ import annotations
 
+import re
+
 import sympy as sp
 from IPython.display import Markdown, Math
 from sympy.physics.vector.printing import vlatex
 
-__all__ = ["Written", "equation", "latex", "multiline", "proof", "table", "written"]
+__all__ = ["LINE_GLYPHS", "Written", "equation", "fitted", "glyphs", "in_order", "latex",
+           "multiline", "proof", "table", "written"]
 
 
 def latex(expr, **settings) -> str:
@@ -98,23 +101,91 @@ def table(entries) -> Markdown:
     return Markdown("\n".join(lines))
 
 
-def proof(steps, *, largest: int = 120) -> None:
-    """Display the steps of a machine-checked proof (:class:`lib.exercise1.equivalence.Step`): each
-    claim, the two sides when they are short enough to read (at most ``largest`` operations),
-    and the residual lhs − rhs the computer reduced — 0 when the step holds.
+def in_order(expr, keys) -> list:
+    """The terms of ``expr`` as a person writes them: those in each of ``keys`` collected, in the
+    keys' order, then the rest (forces, gravity) in the printer's order. Their sum is ``expr``.
+
+    >>> x, y, a, b = sp.symbols("x y a b")
+    >>> in_order(a * y + b * x + 3 + a * x, [x, y])
+    [x*(a + b), a*y, 3]
+    """
+    expr = sp.expand(expr)
+    collected = sp.collect(expr, list(keys), evaluate=False)
+    terms = [sp.factor_terms(collected.pop(k)) * k for k in keys if k in collected]
+    rest = collected.pop(sp.S.One, sp.S.Zero)
+    if collected:
+        raise ValueError(f"in_order: terms in {sorted(map(str, collected))} are not in keys")
+    terms += list(sp.Add.make_args(rest)) if rest != 0 else []
+    return terms
+
+
+def glyphs(tex: str) -> int:
+    """About how many characters a LaTeX string shows: the measure :func:`fitted` breaks
+    lines by (\\sin counts 3, another command 1, braces and the marks of scripts 0).
+
+    >>> glyphs(r"\\sin{\\left(\\theta \\right)} x_{1}^{2}")  # sin(θ)x12
+    9
+    """
+    tex = re.sub(r"\\(left|right|mathsf|text|big)\b", "", tex)
+    tex = re.sub(r"\\(sin|cos)\b", "sin", tex)
+    tex = re.sub(r"\\[a-zA-Z]+", "x", tex)
+    return len(re.sub(r"[{}_^\s]", "", tex))
+
+
+#: Glyphs that fit one line of a displayed equation in the text column at 1280 px
+#: (688 px; tests/test_book.py measures the rendered widths).
+LINE_GLYPHS = 52
+
+
+def fitted(lhs, terms, *, budget: int = LINE_GLYPHS) -> Math:
+    """:func:`multiline` with as many terms on a line as fit the column (about ``budget``
+    glyphs, :func:`glyphs`): ``lhs = t₁ + t₂ + …`` broken where it must be.
+
+    >>> x, y = sp.symbols("x y")
+    >>> fitted("s", [x, y]).data
+    '\\\\begin{aligned} s ={} & x + y \\\\end{aligned}'
+    """
+    terms = list(terms)
+    if not terms:
+        raise ValueError("fitted: terms is empty")
+    widths = [glyphs(_tex(term)) + 2 for term in terms]
+    per_line = 1
+    while per_line < len(terms) and glyphs(_tex(lhs)) + max(
+            sum(widths[k:k + per_line + 1]) for k in range(len(terms))) <= budget:
+        per_line += 1
+    return multiline(lhs, terms, per_line=per_line)
+
+
+def _rows(x) -> list:
+    return list(x) if isinstance(x, sp.MatrixBase) else [x]
+
+
+def proof(steps, *, keys=(), row_names=None, largest: int = 40) -> None:
+    """Display the steps of a machine-checked proof (:class:`lib.exercise1.equivalence.Step`) as a
+    person writes them: each claim; for a step that combines rows (``step.combination``), row
+    by row what the combination comes to (its terms :func:`in_order` of ``keys``, broken to
+    fit) and the name of the residual it is (``row_names[step.rhs_name]``, else the name
+    itself); otherwise the two sides when they are short enough to read (at most ``largest``
+    operations); then the residual lhs − rhs the computer reduced — 0 when the step holds.
 
     Raises AssertionError if a step does not hold, so a page can never show a false step as
     true: the notebook (and the book build) fails instead.
     """
     from IPython.display import display
 
+    row_names = row_names or {}
     for number, step in enumerate(steps, 1):
         display(Markdown(f"**Step {number}.** {step.claim}"))
-        small = all(sp.count_ops(sp.sympify(side)) <= largest for side in (step.lhs, step.rhs))
-        if small:
-            display(equation(step.lhs, step.rhs))
-        residual = step.residual
-        verdict = r"\quad\checkmark" if step.holds else r"\quad\text{(does not hold)}"
-        display(Math(r"\text{left} - \text{right} = " + latex(residual) + verdict))
         if not step.holds:
             raise AssertionError(f"step {number} does not hold: {step.claim}")
+        if step.combination is not None:
+            names = row_names.get(step.rhs_name, [step.rhs_name])
+            for combination, name, result in zip(_rows(step.combination), names,
+                                                 _rows(step.result), strict=True):
+                terms = in_order(result, keys) if result != 0 else [sp.S.Zero]
+                display(fitted(combination, terms))
+                display(equation(combination, name))
+        elif all(sp.count_ops(sp.sympify(side)) <= largest for side in (step.lhs, step.rhs)):
+            display(equation(step.lhs, step.rhs))
+        display(Math(r"\text{left} - \text{right} = " + latex(step.residual)
+                     + r"\quad\checkmark"))

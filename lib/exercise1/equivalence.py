@@ -33,9 +33,11 @@ from lib.exercise1 import approach1, approach2, newton_euler
 from lib.symbols import ex1, t
 
 __all__ = [
+    "COLLECTED",
     "E_A",
     "E_B",
     "E_C",
+    "ROW_NAMES",
     "WRENCH",
     "Step",
     "a_implies_b",
@@ -61,6 +63,16 @@ E_B = sp.ImmutableMatrix([sp.Symbol(rf"E_{{b,{k}}}") for k in ("x_1", "y_1", "x_
 E_C = sp.ImmutableMatrix([sp.Symbol(rf"E_{{c,{k}}}") for k in ("x", "y", r"\theta")])
 #: Names of a wrench's rows (force x, force y, moment about the origin).
 WRENCH = sp.ImmutableMatrix(sp.symbols(r"F_x F_y \tau_O"))
+#: The rows a step's right-hand side names (:attr:`Step.rhs_name`) stand for, one name per row:
+#: the residuals, the generalized forces Q and the gravity rows.
+ROW_NAMES = {
+    "E_a": list(E_A), "E_c": list(E_C),
+    "Q": [sp.Symbol(rf"Q_{{{k}}}") for k in ("x_1", "y_1", r"\theta")],
+    r"-\partial V/\partial q": [rf"-\partial V/\partial {k}" for k in ("x_1", "y_1", r"\theta")],
+}
+#: What a row of these proofs is written in, in this order (then the forces and gravity): the
+#: accelerations of Approach 1's coordinates and the centripetal θ̇².
+COLLECTED = (ex1.x1.diff(t, 2), ex1.y1.diff(t, 2), ex1.theta.diff(t, 2), ex1.theta.diff(t) ** 2)
 
 
 @dataclass(frozen=True)

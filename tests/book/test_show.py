@@ -54,3 +54,35 @@ def test_multiline_breaks_a_sum_after_every_per_line_terms_and_keeps_its_value()
 def test_multiline_rejects_what_it_cannot_break(rhs, per_line, message):
     with pytest.raises(ValueError, match=message):
         show.multiline("s", rhs, per_line=per_line)
+
+
+def test_in_order_collects_by_keys_and_keeps_the_sum():
+    x, y, a, b = sp.symbols("x y a b")
+    expr = a * y + b * x + 3 + a * x + sp.sin(a)
+    terms = show.in_order(expr, [x, y])
+    assert terms[:2] == [x * (a + b), a * y]
+    assert sp.expand(sum(terms) - expr) == 0
+    with pytest.raises(ValueError, match="not in keys"):
+        show.in_order(x**2 + y, [x, y])  # x² is a power of a key, not a multiple of one
+
+
+def test_fitted_puts_fewer_terms_on_a_line_after_a_long_left_side():
+    terms = list(sp.symbols("a_1:13"))
+    short = show.fitted("s", terms).data.count(r"\\")
+    long = show.fitted("s_{" + "x" * 30 + "}", terms).data.count(r"\\")
+    assert short < long
+    # every line but the last is as full as the budget allows
+    assert show.glyphs(show.fitted("s", terms).data.split(r"\\")[0]) <= show.LINE_GLYPHS + 8
+
+
+def test_proof_shows_a_combination_row_by_row(monkeypatch):
+    from lib.exercise1 import equivalence
+
+    shown = []
+    monkeypatch.setattr("IPython.display.display", lambda obj: shown.append(obj))
+    step = equivalence.b_implies_a()[0]
+    show.proof([step], keys=[ex1.x1.diff(t, 2)], row_names={"E_a": list(equivalence.E_A)})
+    texts = [getattr(obj, "data", "") for obj in shown]
+    assert texts[0].startswith("**Step 1.**")
+    assert any(r"\begin{aligned}" in text for text in texts) == (step.combination is not None)
+    assert texts[-1].endswith(r"\checkmark")

@@ -9,8 +9,13 @@ MUTANTS = [
         "pass",
     ),
     (
+        "line breaks chosen without the left-hand side's width",
+        "while per_line < len(terms) and glyphs(_tex(lhs)) + max(",
+        "while per_line < len(terms) and 0 + max(",
+    ),
+    (
         "time derivatives without dots",
-        "    return vlatex(expr)",
-        "    return sp.latex(expr)",
+        "    return vlatex(expr, **settings)",
+        "    return sp.latex(expr, **settings)",
     ),
 ]
