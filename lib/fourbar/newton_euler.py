@@ -25,7 +25,7 @@ from lib.fourbar.linkage import COORDINATES, INERTIAS, MASSES
 from lib.symbols import fourbar as S
 from lib.symbols import t
 
-__all__ = ["PIN_UNKNOWNS", "newton_euler_equations", "pin_wrenches"]
+__all__ = ["PIN_UNKNOWNS", "newton_euler_equations", "pin_matrix", "pin_wrenches"]
 
 #: The unknowns x of the Newton–Euler system A x = b: the pin forces and the crank torque.
 PIN_UNKNOWNS = (S.F_Ox, S.F_Oy, S.F_Ax, S.F_Ay, S.F_Bx, S.F_By, S.F_Cx, S.F_Cy, S.tau)
@@ -44,6 +44,23 @@ def pin_wrenches(P: dict) -> list:
     return [link1, link2, link3]
 
 
+def pin_matrix(P: dict) -> sp.Matrix:
+    """The 9×9 matrix A of the Newton–Euler system A x = b: row block i holds the coefficients
+    of the unknowns x = (F_O, F_A, F_B, F_C, τ) in link i's pin wrench (:func:`pin_wrenches`),
+    so it depends on the pin positions ``P`` alone (``P["B2"]``, ``P["B3"]``: B as the coupler's
+    and as the rocker's end). With symbols for the positions it shows the pattern: a force f at
+    p enters as the rows (f_x, f_y, p_x f_y − p_y f_x).
+
+    >>> import sympy as sp
+    >>> Ax, Ay = sp.symbols("A_x A_y")
+    >>> P = {"O": sp.zeros(2, 1), "A": sp.Matrix([Ax, Ay]), "B2": sp.zeros(2, 1),
+    ...      "B3": sp.zeros(2, 1), "C": sp.zeros(2, 1)}
+    >>> pin_matrix(P)[2, :]
+    Matrix([[0, 0, A_y, -A_x, 0, 0, 0, 0, 1]])
+    """
+    return sp.Matrix.vstack(*(w.jacobian(PIN_UNKNOWNS) for w in pin_wrenches(P)))
+
+
 _RATE_TERMS = [q.diff(t, k) for k in (2, 1) for q in COORDINATES]
 
 
@@ -51,27 +68,28 @@ _RATE_TERMS = [q.diff(t, k) for k in (2, 1) for q in COORDINATES]
 def _newton_euler():
     links = []
     pins = pin_wrenches(points())
-    rows, rhs = [], []
+    rhs = []
     names = ("crank OA", "coupler AB", "rocker CB")
     for i, (m, I, c, w) in enumerate(zip(MASSES, INERTIAS, centres_of_mass(),
                                          angular_velocities(), strict=True)):
         V = sp.expand(planar.twist_from_point_velocity(c, c.diff(t), w))
         V_dot = V.diff(t)
         M = planar.spatial_inertia(m, c, I)
+        M_dot = planar.spatial_inertia_dot(m, c, c.diff(t))
         rate = planar.momentum_rate(M, V, V_dot)
         weight = planar.weight_wrench(m, c, S.G)
         links.append({
             "name": names[i], "centre": sp.ImmutableMatrix(c), "twist": sp.ImmutableMatrix(V),
             "twist_rate": sp.ImmutableMatrix(V_dot), "inertia": sp.ImmutableMatrix(M),
+            "inertia_dot": sp.ImmutableMatrix(M_dot),
             "momentum_rate": sp.ImmutableMatrix(rate), "weight": sp.ImmutableMatrix(weight),
             "pin_wrench": sp.ImmutableMatrix(pins[i]),
         })
-        rows.append(pins[i].jacobian(PIN_UNKNOWNS))
         rhs.append((rate - weight).applyfunc(lambda e: tidy(e, [*_RATE_TERMS, S.G])))
     return {
         "links": tuple(links),
         "unknowns": sp.ImmutableMatrix(PIN_UNKNOWNS),
-        "A": sp.ImmutableMatrix(sp.Matrix.vstack(*rows)),
+        "A": sp.ImmutableMatrix(pin_matrix(points())),
         "b": sp.ImmutableMatrix(sp.Matrix.vstack(*rhs)),
     }
 
@@ -88,8 +106,10 @@ def newton_euler_equations() -> dict:
     Moving the weights to the right gives nine equations linear in the unknowns
     x = (F_Ox, F_Oy, F_Ax, F_Ay, F_Bx, F_By, F_Cx, F_Cy, τ): ``A x = b``, A (9×9) from the
     pin geometry, b the momentum rates minus the weights. Returns ``{"links": (one dict per
-    link: name, centre, twist, twist_rate, inertia, momentum_rate, weight, pin_wrench),
-    "unknowns", "A", "b"}``. A is singular exactly at a toggle.
+    link: name, centre, twist, twist_rate, inertia, inertia_dot (Ṁ_i, with the corner
+    2 m_i c_iᵀ ċ_i), momentum_rate, weight, pin_wrench),
+    "unknowns", "A", "b"}``. A is singular exactly at a dead point,
+    sin(θ + φ − ψ) = 0.
 
     >>> ne = newton_euler_equations()
     >>> ne["A"].shape, ne["links"][2]["twist"].T

@@ -13,7 +13,18 @@ from lib import fourbar as fb
 from lib.fourbar import lagrange
 from lib.symbols import fourbar as S
 from lib.symbols import t
-from tests.fourbar.reference import SAMPLE, plain_at, ref_energy, ref_newton
+from tests.fourbar.reference import (
+    CASES,
+    SAMPLE,
+    Je,
+    plain_at,
+    ref_closure,
+    ref_energy,
+    ref_newton,
+    ref_rates,
+)
+
+RNG = np.random.default_rng(20260602)
 
 
 def test_kinetic_energy_generalized_inertia_and_the_closed_form_torque():
@@ -71,3 +82,65 @@ def test_constrained_lagrange_multipliers_are_the_force_at_B():
 def test_docstring_examples():
     result = doctest.testmod(lagrange, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.failed == 0 and result.attempted > 0
+
+
+# ------------------------------------------------------------------ the named steps, link by link
+RANDOM = [(lb, theta) for lb, thetas in CASES[:40] for theta in thetas[:1]]
+
+
+def _ref_link_energies(lb, theta, thd, branch="open"):
+    """T1, T2, T3 from the reference closure and rates (no lib derivation)."""
+    phi, psi = ref_closure(lb, theta, branch)
+    phd, psd, _, _ = ref_rates(lb, theta, phi, psi, thd, 0.0)
+    w2 = thd + phd
+    v = [lb.a / 2 * thd * Je(theta), lb.a * thd * Je(theta) + lb.h / 2 * w2 * Je(theta + phi),
+         lb.b / 2 * psd * Je(psi)]
+    return [m * u @ u / 2 + I * w**2 / 2 for m, I, w, u in
+            zip((lb.m1, lb.m2, lb.m3), (lb.I1, lb.I2, lb.I3), (thd, w2, psd), v, strict=True)]
+
+
+def test_link_energies_and_inertia_terms_match_the_reference_at_random_states():
+    T_i = fb.lagrange.link_kinetic_energies()
+    M_i = fb.lagrange.generalized_inertia_terms(in_ratios=False)
+    assert sp.simplify(sum(T_i) - fb.kinetic_energy()) == 0
+    assert sp.simplify(sum(fb.lagrange.generalized_inertia_terms())
+                       - fb.generalized_inertia(in_ratios=True)) == 0
+    for lb, theta in RANDOM:
+        rate = RNG.uniform(-4, 4)
+        ref = _ref_link_energies(lb, theta, rate)
+        for k in range(3):
+            T_value, _ = plain_at(T_i[k], lb, theta, rate, 0.0)
+            M_value, _ = plain_at(M_i[k], lb, theta, 0.0, 0.0)
+            scale = max(1.0, abs(ref[k]))
+            assert abs(float(T_value) - ref[k]) < 1e-10 * scale
+            assert abs(float(M_value) * rate**2 / 2 - ref[k]) < 1e-10 * scale
+
+
+def test_half_inertia_derivative_and_gravity_torque_match_the_newton_reference():
+    # ½M' θ̇² is the torque of steady motion minus the torque at rest, V' the torque at rest:
+    # both from the independent Newton solution, at random linkages and states
+    half_M_prime = sum(fb.lagrange.half_inertia_derivative_terms(in_ratios=False))
+    V_prime = fb.lagrange.gravity_torque(in_ratios=False)
+    assert fb.lagrange.half_inertia_derivative_terms()[0] == 0  # the crank's M1 is constant
+    for lb, theta in RANDOM:
+        rate = RNG.uniform(0.5, 4)
+        moving = ref_newton(lb, theta, rate, 0.0, "open")[0][8]
+        still = ref_newton(lb, theta, 0.0, 0.0, "open")[0][8]
+        half_value, _ = plain_at(half_M_prime, lb, theta, 0.0, 0.0)
+        V_value, _ = plain_at(V_prime, lb, theta, 0.0, 0.0)
+        scale = max(1.0, abs(moving), abs(still))
+        assert abs(float(half_value) * rate**2 - (moving - still)) < 1e-10 * scale
+        assert abs(float(V_value) - still) < 1e-10 * scale
+
+
+def test_each_link_share_of_M_prime_is_the_derivative_of_its_share_of_M():
+    # central differences of the reference's 2 T_i / θ̇² along the closure
+    M_prime = fb.lagrange.half_inertia_derivative_terms(in_ratios=False)
+    for lb, theta in RANDOM[:12]:
+        step = 1e-5
+        ahead, behind = (np.array(_ref_link_energies(lb, theta + s, 1.0)) * 2
+                         for s in (step, -step))
+        differences = (ahead - behind) / (2 * step)
+        for k in range(3):
+            value, _ = plain_at(2 * M_prime[k], lb, theta, 0.0, 0.0)
+            assert abs(float(value) - differences[k]) < 1e-6 * max(1.0, abs(differences[k]))

@@ -57,3 +57,39 @@ def test_newton_euler_system_is_satisfied_and_has_the_documented_structure():
 def test_docstring_examples():
     result = doctest.testmod(newton_euler, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.failed == 0 and result.attempted > 0
+
+
+def test_inertia_rate_is_the_time_derivative_of_the_spatial_inertia():
+    # Ṁ_i from planar.spatial_inertia_dot against differentiating M_i directly, and the rigid-body
+    # identity Ṁ V = −ad_Vᵀ M V that momentum_rate uses
+    from lib import planar
+    from lib.symbols import t
+
+    for link in fb.newton_euler_equations()["links"]:
+        M, M_dot = sp.Matrix(link["inertia"]), sp.Matrix(link["inertia_dot"])
+        assert sp.simplify(M.diff(t) - M_dot) == sp.zeros(3, 3)
+        V = sp.Matrix(link["twist"])
+        rate = sp.Matrix(link["momentum_rate"])
+        assert sp.simplify(M * sp.Matrix(link["twist_rate"]) + M_dot * V - rate) == sp.zeros(3, 1)
+        assert sp.simplify(-planar.ad(V).T * M * V - M_dot * V) == sp.zeros(3, 1)
+
+
+def test_pin_matrix_with_symbolic_points_is_the_wrench_pattern():
+    # each force f at p enters as (f_x, f_y, p_x f_y − p_y f_x), written out by hand here
+    X = sp.symbols("O_x O_y A_x A_y B_x B_y C_x C_y")
+    P = {"O": sp.Matrix(X[0:2]), "A": sp.Matrix(X[2:4]), "B2": sp.Matrix(X[4:6]),
+         "B3": sp.Matrix(X[4:6]), "C": sp.Matrix(X[6:8])}
+    A = newton_euler.pin_matrix(P)
+    x = sp.Matrix(newton_euler.PIN_UNKNOWNS)
+    F = {k: sp.Matrix([x[2 * n], x[2 * n + 1]]) for n, k in enumerate("OABC")}
+
+    def rows(f, p):
+        return sp.Matrix([f[0], f[1], p[0] * f[1] - p[1] * f[0]])
+
+    expected = sp.Matrix.vstack(
+        rows(F["O"], P["O"]) - rows(F["A"], P["A"]) + sp.Matrix([0, 0, x[8]]),
+        rows(F["A"], P["A"]) - rows(F["B"], P["B2"]),
+        rows(F["B"], P["B3"]) + rows(F["C"], P["C"]))
+    assert sp.expand(A * x - expected) == sp.zeros(9, 1)
+    lib_points = newton_euler.pin_matrix(fb.kinematics.points())
+    assert lib_points == sp.Matrix(fb.newton_euler_equations()["A"])

@@ -19,3 +19,8 @@ MUTANTS = [
     ("gravity along +y in Newton–Euler",
      "weight = planar.weight_wrench(m, c, S.G)", "weight = planar.weight_wrench(m, c, -S.G)"),
 ]
+MUTANTS += [
+    ("Ṁ with the corner of a point turning about O (zero), as the worked solution",
+     "M_dot = planar.spatial_inertia_dot(m, c, c.diff(t))",
+     "M_dot = planar.spatial_inertia_dot(m, c, c.diff(t)).subs(c.diff(t)[0], 0)"),
+]
