@@ -294,7 +294,7 @@ def torque_parts(lb: fourbar.FourBar, thetas, theta_dot: float, branch: str = "o
     """The crank torque at constant crank speed (θ̈ = 0) and its two parts, from the
     one-coordinate model :func:`lib.fourbar.generalized_dynamics`: ``"inertial"`` = ½ M'(θ) θ̇²,
     ``"gravity"`` = V'(θ) and ``"tau"`` = their sum (N·m, arrays over ``thetas``). Raises the
-    library's ValueError where the linkage cannot close or toggles."""
+    library's ValueError where the linkage cannot close or meets a dead point."""
     _M, dM, dV = fourbar.generalized_dynamics(lb, np.asarray(thetas, dtype=float), branch)
     inertial = 0.5 * dM * theta_dot**2
     return {"tau": inertial + dV, "inertial": inertial, "gravity": dV}

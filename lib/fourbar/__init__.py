@@ -14,10 +14,11 @@ The conventions (geometry, branches, pin-force signs) are stated once, in
 Modules:
 
 - :mod:`lib.fourbar.linkage`       the linkage (:class:`FourBar`), its conventions
-- :mod:`lib.fourbar.rotatability`  Grashof's classification and the crank's assembly range, as
-  sympy formulas (one source for lib and the browser)
-- :mod:`lib.fourbar.kinematics`    loop closure, velocity and acceleration ratios, centres of
-  mass (symbolic)
+- :mod:`lib.fourbar.rotatability`  Grashof's classification, the crank's assembly range, its
+  dead points and the rocker's limit positions, as sympy formulas (one source for lib and the
+  browser)
+- :mod:`lib.fourbar.kinematics`    loop closure and its solution, velocity and acceleration
+  ratios, the transmission angle, centres of mass (symbolic)
 - :mod:`lib.fourbar.lagrange`      energies, generalized inertia, Euler–Lagrange torque,
   constrained Lagrange equations (symbolic)
 - :mod:`lib.fourbar.newton_euler`  Newton–Euler per link in screw form, the 9×9 system
@@ -34,7 +35,9 @@ from lib.fourbar.kinematics import (
     DPSI,
     acceleration_ratios,
     centres_of_mass,
+    closure_solution,
     loop_closure,
+    transmission_angle,
     velocity_ratios,
 )
 from lib.fourbar.lagrange import (
@@ -48,19 +51,59 @@ from lib.fourbar.lagrange import (
 from lib.fourbar.linkage import (
     ASSEMBLY_TOLERANCE,
     BRANCHES,
+    DEAD_POINT_TOLERANCE,
     PARAMETERS,
-    TOGGLE_TOLERANCE,
     FourBar,
 )
 from lib.fourbar.newton_euler import newton_euler_equations
-from lib.fourbar.numeric import METHODS, closure, generalized_dynamics, inverse_dynamics
-from lib.fourbar.rotatability import GRASHOF_LABELS, GrashofResult, grashof
+from lib.fourbar.numeric import (
+    METHODS,
+    closure,
+    generalized_dynamics,
+    inverse_dynamics,
+    transmission_angle_at,
+)
+from lib.fourbar.rotatability import (
+    GRASHOF_LABELS,
+    GrashofResult,
+    LimitPosition,
+    dead_points,
+    grashof,
+    limit_positions,
+)
 
 __all__ = [
-    "ASSEMBLY_TOLERANCE", "BRANCHES", "DDPHI", "DDPSI", "DPHI", "DPSI", "GRASHOF_LABELS",
-    "LAMBDA", "METHODS", "PARAMETERS", "TOGGLE_TOLERANCE",
-    "FourBar", "GrashofResult", "acceleration_ratios", "centres_of_mass", "closure",
-    "constrained_lagrange_equations", "euler_lagrange_torque", "generalized_dynamics",
-    "generalized_inertia", "grashof", "inverse_dynamics", "kinetic_energy", "loop_closure",
-    "newton_euler_equations", "potential_energy", "velocity_ratios",
+    "ASSEMBLY_TOLERANCE",
+    "BRANCHES",
+    "DDPHI",
+    "DDPSI",
+    "DEAD_POINT_TOLERANCE",
+    "DPHI",
+    "DPSI",
+    "GRASHOF_LABELS",
+    "LAMBDA",
+    "METHODS",
+    "PARAMETERS",
+    "FourBar",
+    "GrashofResult",
+    "LimitPosition",
+    "acceleration_ratios",
+    "centres_of_mass",
+    "closure",
+    "closure_solution",
+    "constrained_lagrange_equations",
+    "dead_points",
+    "euler_lagrange_torque",
+    "generalized_dynamics",
+    "generalized_inertia",
+    "grashof",
+    "inverse_dynamics",
+    "kinetic_energy",
+    "limit_positions",
+    "loop_closure",
+    "newton_euler_equations",
+    "potential_energy",
+    "transmission_angle",
+    "transmission_angle_at",
+    "velocity_ratios",
 ]

@@ -1,5 +1,6 @@
-"""Four-bar kinematics, symbolic: the loop closure, the velocity and acceleration ratios along
-it, the pin positions, the centres of mass and the angular velocities of the links.
+"""Four-bar kinematics, symbolic: the loop closure and its solution for φ and ψ, the velocity
+and acceleration ratios along it, the transmission angle, the pin positions, the centres of
+mass and the angular velocities of the links.
 
 The conventions (geometry, coordinates, branches, primes) are those of
 :mod:`lib.fourbar.linkage`. Results are sympy expressions in the symbols of :mod:`lib.symbols`
@@ -29,14 +30,17 @@ __all__ = [
     "DDPSI",
     "DPHI",
     "DPSI",
+    "SIGMA",
     "acceleration_ratios",
     "along",
     "angular_velocities",
     "centres_of_mass",
+    "closure_solution",
     "in_theta",
     "loop_closure",
     "points",
     "tidy",
+    "transmission_angle",
     "velocity_ratios",
 ]
 
@@ -44,6 +48,10 @@ __all__ = [
 #: ``in_ratios=True`` forms of the symbolic results keep them; :func:`velocity_ratios` and
 #: :func:`acceleration_ratios` give their values in θ, φ, ψ.
 DPHI, DPSI, DDPHI, DDPSI = sp.symbols("phi' psi' phi'' psi''", real=True)
+
+#: The branch sign σ: +1 on the open branch, −1 on the crossed one (see
+#: :mod:`lib.fourbar.linkage`).
+SIGMA = sp.Symbol("sigma", real=True)
 
 _theta, _phi, _psi = S.theta, S.phi, S.psi
 
@@ -98,6 +106,62 @@ def loop_closure() -> sp.ImmutableMatrix:
     return sp.ImmutableMatrix(P["B2"] - P["B3"])
 
 
+def closure_solution() -> dict:
+    """The loop closure solved for ψ and for φ, each from one scalar equation A cos x + B sin x = C.
+
+    Eliminating φ (|B − A|² = h² with B = C + b e(ψ)) leaves an equation in ψ alone, and
+    eliminating ψ (|B − C|² = b² with B = A + h e(θ + φ)) one in φ alone, each of the form
+
+    A cos x + B sin x = C,   solved by   x = atan2(B, A) − σ arccos(C / √(A² + B²)),
+
+    σ = +1 on the open branch and −1 on the crossed one (:data:`SIGMA`): the two solutions of
+    each equation are the two branches. Returns ``{"psi": {...}, "phi": {...}}``, each with
+    ``"A"``, ``"B"``, ``"C"`` (in θ) and ``"solution"`` (in θ and σ); for the rocker
+    A = 2ab cos θ − 2gb, B = 2ab sin θ, C = a² + b² + g² − h² − 2ag cos θ, for the coupler
+    A = 2ah − 2gh cos θ, B = 2gh sin θ, C = b² − a² − g² − h² + 2ag cos θ. The linkage closes
+    where |C| ≤ √(A² + B²).
+
+    >>> closure_solution()["psi"]["B"]
+    2*a*b*sin(theta(t))
+    >>> closure_solution()["phi"]["A"]
+    2*h*(a - g*cos(theta(t)))
+    """
+    P = points()
+    out = {}
+    # (angle, the gap whose length is known, that length, the side the worked solution's
+    # A cos x + B sin x = C puts the cosines on: the rocker's from h² − |gap|² = 0)
+    for name, x, gap, length, side in (("psi", _psi, P["B3"] - P["A"], S.h, -1),
+                                       ("phi", _phi, P["B2"] - P["C"], S.b, 1)):
+        squared = sp.expand(sp.expand_trig((gap.T * gap)[0]))
+        for angle in (_theta, x):  # sin² + cos² = 1, so that only cos x, sin x remain in x
+            squared = sp.expand(squared.subs(sp.sin(angle) ** 2, 1 - sp.cos(angle) ** 2))
+        equation = sp.expand(side * (squared - length**2))  # = 0 on the closure
+        A = sp.factor_terms(equation.coeff(sp.cos(x)))
+        B = sp.factor_terms(equation.coeff(sp.sin(x)))
+        C = -sp.expand(equation - A * sp.cos(x) - B * sp.sin(x))
+        solution = sp.atan2(B, A) - SIGMA * sp.acos(C / sp.sqrt(A**2 + B**2))
+        out[name] = {"A": A, "B": B, "C": C, "solution": solution}
+    return out
+
+
+def transmission_angle() -> sp.Expr:
+    """The transmission angle μ(θ): the angle at B between the coupler BA and the rocker BC,
+    0 ≤ μ ≤ π, from the law of cosines in the triangle A B C with |AC|² = a² + g² − 2ag cos θ:
+
+    μ = arccos((h² + b² − a² − g² + 2ag cos θ) / (2hb)).
+
+    On the closure cos μ = cos(θ + φ − ψ) and sin μ = |sin(θ + φ − ψ)|, on either branch (the
+    crossed one is the mirror image of the open one across AC). μ = 0 or π is a dead point
+    (the coupler and the rocker in line: the crank cannot drive the linkage, the ratios are
+    unbounded); the nearer μ stays to π/2, the better the crank's force turns the rocker.
+
+    >>> transmission_angle()
+    acos((-a**2 + 2*a*g*cos(theta(t)) + b**2 - g**2 + h**2)/(2*b*h))
+    """
+    a, h, b, g = S.a, S.h, S.b, S.g
+    return sp.acos((h**2 + b**2 - a**2 - g**2 + 2 * a * g * sp.cos(_theta)) / (2 * h * b))
+
+
 def _cross(u, v):
     return u[0] * v[1] - u[1] * v[0]
 
@@ -120,7 +184,7 @@ def velocity_ratios() -> tuple[sp.Expr, sp.Expr]:
 
     φ' = a sin(ψ − θ) / (h sin(θ + φ − ψ)) − 1,   ψ' = a sin φ / (b sin(θ + φ − ψ)).
 
-    Both are unbounded at a toggle, sin(θ + φ − ψ) = 0.
+    Both are unbounded at a dead point, sin(θ + φ − ψ) = 0 (the transmission angle 0 or π).
 
     >>> velocity_ratios()[1]
     a*sin(phi(t))/(b*sin(phi(t) - psi(t) + theta(t)))

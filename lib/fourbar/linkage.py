@@ -13,8 +13,11 @@ every module of :mod:`lib.fourbar`):
 - Loop closure: a (cos θ, sin θ) + h (cos(θ+φ), sin(θ+φ)) = (g, 0) + b (cos ψ, sin ψ).
 - Assembly branches: ``"open"`` has sin(ψ − θ − φ) > 0 (seen from A, B lies to the left of
   the diagonal AC), ``"crossed"`` has sin(ψ − θ − φ) < 0. Where sin(θ + φ − ψ) = 0 the coupler
-  and the rocker are aligned (a *toggle*: |AC| = h + b or |h − b|); the two branches meet
-  there and the velocity ratios are unbounded.
+  and the rocker are in line (a *dead point*: the transmission angle μ between them is 0 or π,
+  |AC| = h + b or |h − b|); the two branches meet there, the velocity ratios are unbounded and
+  the crank cannot drive the linkage through. (Where the crank and the *coupler* are in line,
+  sin φ = 0, the rocker stands still at an extreme angle: a *limit position*, what Norton calls
+  a toggle position; see :func:`lib.fourbar.rotatability.limit_positions`.)
 - Pin forces: F_O is the force of the ground on link 1 at O, F_A of link 1 on link 2 at A,
   F_B of link 2 on link 3 at B, F_C of the ground on link 3 at C. Newton's third law is built
   in: link 1 feels F_O and −F_A, link 2 feels F_A and −F_B, link 3 feels F_B and F_C.
@@ -50,10 +53,10 @@ __all__ = [
     "ASSEMBLY_TOLERANCE",
     "BRANCHES",
     "COORDINATES",
+    "DEAD_POINT_TOLERANCE",
     "INERTIAS",
     "MASSES",
     "PARAMETERS",
-    "TOGGLE_TOLERANCE",
     "FourBar",
     "require_fourbar",
 ]
@@ -62,8 +65,9 @@ __all__ = [
 PARAMETERS = (S.a, S.h, S.b, S.g, S.m1, S.m2, S.m3, S.I1, S.I2, S.I3, S.G)
 #: The assembly branches (see the module docstring).
 BRANCHES = ("open", "crossed")
-#: |sin(θ + φ − ψ)| below this counts as a toggle position (unbounded ratios): ValueError.
-TOGGLE_TOLERANCE = 1e-6
+#: |sin(θ + φ − ψ)| below this counts as a dead point (transmission angle 0 or π, unbounded
+#: ratios): ValueError.
+DEAD_POINT_TOLERANCE = 1e-6
 #: Relative slack on the assembly condition |h − b| ≤ |AC| ≤ h + b (rounding at its ends).
 ASSEMBLY_TOLERANCE = 1e-12
 

@@ -29,9 +29,11 @@ from lib.fourbar.kinematics import (
     DDPSI,
     DPHI,
     DPSI,
+    SIGMA,
     acceleration_ratios,
     centres_of_mass,
     points,
+    transmission_angle,
     velocity_ratios,
 )
 from lib.fourbar.lagrange import LAMBDA, constrained_lagrange_equations, euler_lagrange_torque
@@ -39,8 +41,8 @@ from lib.fourbar.linkage import (
     ASSEMBLY_TOLERANCE,
     BRANCHES,
     COORDINATES,
+    DEAD_POINT_TOLERANCE,
     PARAMETERS,
-    TOGGLE_TOLERANCE,
     FourBar,
     require_fourbar,
 )
@@ -51,11 +53,12 @@ from lib.fourbar.rotatability import (
     LENGTHS,
     SUMS,
     crank_range,
+    dead_point_cosine,
     grashof,
     grashof_class,
     grashof_sums,
+    limit_position_cosine,
     shortest_link,
-    toggle_cosine,
 )
 from lib.symbols import fourbar as S
 from lib.symbols import t, to_plain
@@ -72,6 +75,7 @@ __all__ = [
     "generalized_dynamics",
     "inverse_dynamics",
     "lambdify_all",
+    "transmission_angle_at",
 ]
 
 #: How :func:`inverse_dynamics` may compute τ (all three agree; the pin forces are Newton–Euler's).
@@ -117,10 +121,6 @@ def _numeric(expr):
     return expr
 
 
-#: The branch sign σ: +1 on the open branch, −1 on the crossed one.
-SIGMA = sp.Symbol("sigma", real=True)
-
-
 @dataclass(frozen=True)
 class Formula:
     """One numeric formula as the numeric functions evaluate it: sympy ``expressions`` in the
@@ -152,7 +152,7 @@ def _closure_formula() -> Formula:
     ux, uy = g - a * c1, -a * s1
     d = sp.sqrt(ux**2 + uy**2)
     along = (h**2 - b**2 + d**2) / (2 * d)
-    across = sp.sqrt(sp.Max(h**2 - along**2, 0))  # 0 at a toggle, to rounding
+    across = sp.sqrt(sp.Max(h**2 - along**2, 0))  # 0 at a dead point, to rounding
     hx = (along * ux - SIGMA * across * uy) / d
     hy = (along * uy + SIGMA * across * ux) / d
     rx, ry = a * c1 + hx - g, a * s1 + hy
@@ -174,7 +174,7 @@ def _kinematic_formulas() -> list[Formula]:
                 (sp.sqrt((g - a * c1) ** 2 + (a * s1) ** 2), sp.Abs(h - b), h + b),
                 ("d", "lo", "hi")),
         _closure_formula(),
-        Formula("toggle", (_UNIT,), (_UNIT[3] * _UNIT[4] - _UNIT[2] * _UNIT[5],), ("sin",)),
+        Formula("dead_point", (_UNIT,), (_UNIT[3] * _UNIT[4] - _UNIT[2] * _UNIT[5],), ("sin",)),
         Formula("ratios", (_UNIT, PARAMETERS), (_numeric(dphi), _numeric(dpsi)),
                 ("dphi", "dpsi")),
         Formula("ratios_second", (_UNIT, tuple(_RATIO_ARGS[:2]), PARAMETERS),
@@ -183,6 +183,10 @@ def _kinematic_formulas() -> list[Formula]:
                 (r1 * w, r2 * w, r1 * wd + r11 * w**2, r2 * wd + r22 * w**2),
                 ("phi_dot", "psi_dot", "phi_ddot", "psi_ddot")),
         _positions_formula(),
+        Formula("transmission_angle", (_UNIT[:2], PARAMETERS),
+                (_numeric(transmission_angle().replace(
+                    sp.acos, lambda x: sp.acos(sp.Min(sp.Max(x, -1), 1)))),),  # rounding at ±1
+                ("mu",)),
     ]
 
 
@@ -201,13 +205,15 @@ def _positions_formula() -> Formula:
 def _grashof_formulas() -> list[Formula]:
     """Per linkage, on Python floats, one formula per equation of
     :mod:`lib.fourbar.rotatability`: Grashof's sums and the shortest link, the cosine at a
-    toggle (κ = ±1), the class, the assembly range. Chained rather than one formula, so that
+    dead point (κ = ±1), the class, the assembly range. Chained rather than one formula, so that
     each comparison reads the very numbers it is written in (s + l, not its terms re-added)."""
     return [
         Formula("grashof_sums", (LENGTHS,), (*grashof_sums(), shortest_link()),
                 ("s_plus_l", "p_plus_q", "shortest"), "math"),
-        Formula("toggle_cosine", (LENGTHS, (KAPPA,)), (toggle_cosine(),), ("cos_theta",),
+        Formula("dead_point_cosine", (LENGTHS, (KAPPA,)), (dead_point_cosine(),), ("cos_theta",),
                 "math"),
+        Formula("limit_position_cosine", (LENGTHS, (KAPPA,)), (limit_position_cosine(),),
+                ("cos_theta",), "math"),
         Formula("grashof_class", (SUMS,), grashof_class(), ("code", "grashof"), "math"),
         Formula("crank_range", (COSINES,), crank_range(), ("n", "lo1", "hi1", "lo2", "hi2"),
                 "math"),
@@ -217,13 +223,14 @@ def _grashof_formulas() -> list[Formula]:
 # Formulas come in groups derived together; a group is derived on the first use of one of its
 # formulas (the constrained Lagrange equations are not derived for a Newton–Euler torque).
 _GROUPS = {
-    "kinematics": ("assembly", "closure", "toggle", "ratios", "ratios_second", "rates",
-                   "positions"),
+    "kinematics": ("assembly", "closure", "dead_point", "ratios", "ratios_second", "rates",
+                   "positions", "transmission_angle"),
     "newton_euler": ("geometry", "newton_euler_rhs", "newton_euler_solution",
                      "pin_force_magnitudes"),
     "lagrange": ("euler_lagrange", "constrained_rest", "constrained_solution",
                  "generalized_dynamics"),
-    "grashof": ("grashof_sums", "toggle_cosine", "grashof_class", "crank_range"),
+    "grashof": ("grashof_sums", "dead_point_cosine", "limit_position_cosine", "grashof_class",
+                "crank_range"),
 }
 
 
@@ -254,11 +261,13 @@ def formulas() -> dict[str, Formula]:
     - ``assembly``: (cos θ, sin θ), parameters → |AC| and the range [|h − b|, h + b] it must
       lie in for the linkage to close;
     - ``closure``: (cos θ, sin θ), σ, parameters → φ, ψ and the unit vectors e(θ + φ), e(ψ);
-    - ``toggle``: the unit vectors → sin(θ + φ − ψ) (zero at a toggle);
+    - ``dead_point``: the unit vectors → sin(θ + φ − ψ) (zero at a dead point, where the
+      transmission angle is 0 or π);
     - ``ratios``: unit vectors, parameters → φ', ψ'; ``ratios_second`` → φ'', ψ'';
     - ``rates``: the ratios, θ̇, θ̈ → φ̇, ψ̇, φ̈, ψ̈ (the chain rule along the closure);
     - ``positions``: the unit vectors, parameters → the pins A, B and the centres of mass
-      G1, G2, G3 (what a drawing needs);
+      G1, G2, G3 (what a drawing needs); ``transmission_angle``: (cos θ, sin θ), parameters →
+      the transmission angle μ (:func:`lib.fourbar.kinematics.transmission_angle`);
     - ``geometry``: the link vectors a e(θ), h e(θ + φ), b e(ψ);
     - ``newton_euler_rhs`` and ``newton_euler_solution``: the 9×9 system's right side β and its
       solution x = A⁻¹β = (F_O, F_A, F_B, F_C, τ); ``pin_force_magnitudes``: the pin forces'
@@ -266,12 +275,14 @@ def formulas() -> dict[str, Formula]:
     - ``euler_lagrange``: τ; ``constrained_rest``, ``constrained_solution``: τ and λ;
     - ``generalized_dynamics``: M, M', V';
     - per linkage (:func:`grashof`): ``grashof_sums``: the lengths → s + l, p + q and the
-      shortest link; ``toggle_cosine``: the lengths, κ → cos θ where |AC| = h + κ b;
+      shortest link; ``dead_point_cosine``: the lengths, κ → cos θ where |AC| = h + κ b;
+      ``limit_position_cosine``: the lengths, κ → cos θ where the crank and the coupler are in
+      line, |OB| = h + κ a (:func:`lib.fourbar.rotatability.limit_position_cosine`);
       ``grashof_class``: s + l, p + q, the shortest → the class code and Grashof or not;
-      ``crank_range``: the toggle cosines → the θ intervals (n, lo1, hi1, lo2, hi2).
+      ``crank_range``: the dead-point cosines → the θ intervals (n, lo1, hi1, lo2, hi2).
 
     >>> list(formulas())[:3]
-    ['assembly', 'closure', 'toggle']
+    ['assembly', 'closure', 'dead_point']
     """
     return {name: formula(name) for names in _GROUPS.values() for name in names}
 
@@ -279,7 +290,7 @@ def formulas() -> dict[str, Formula]:
 def _newton_euler_formulas() -> list[Formula]:
     # x = A⁻¹ b. A depends on the pin positions only: solved once by sympy in the components of
     # A = a e(θ), B − A = h e(θ + φ) and B − C = b e(ψ), with placeholders β for b — a small
-    # rational formula whose denominator is the toggle determinant (B − A) × (B − C).
+    # rational formula whose denominator is the dead-point determinant (B − A) × (B − C).
     ne = newton_euler_equations()
     beta = sp.symbols("beta_1:10", real=True)
     geometry = sp.symbols("A_x A_y H_x H_y R_x R_y", real=True)
@@ -346,7 +357,7 @@ def evaluator(name: str):
     numeric function evaluates; :func:`clear_caches` forgets it). It takes the formula's
     argument groups as sequences and returns its outputs as a list.
 
-    >>> evaluator("toggle_cosine")((1.0, 3.0, 2.5, 3.0), (1.0,))
+    >>> evaluator("dead_point_cosine")((1.0, 3.0, 2.5, 3.0), (1.0,))
     [-3.375]
     """
     return _f(name)
@@ -441,17 +452,17 @@ def _cannot_close(lb, theta, d, bad, lo, hi):
     )
 
 
-def _check_toggle(theta, unit):
-    (s,) = _f("toggle")(unit)  # sin(θ + φ − ψ)
-    near = np.abs(s) < TOGGLE_TOLERANCE
+def _check_dead_point(theta, unit):
+    (s,) = _f("dead_point")(unit)  # sin(θ + φ − ψ)
+    near = np.abs(s) < DEAD_POINT_TOLERANCE
     if np.any(near):
         where = np.flatnonzero(np.ravel(near))
         at = _entries(theta, where)
         raise ValueError(
-            f"toggle position at {at}: sin(θ + φ − ψ) = {np.ravel(s)[where[0]]:.3g} "
-            f"(|·| < {TOGGLE_TOLERANCE:g}): the coupler and the rocker are aligned "
-            f"(|AC| = h + b or |h − b|), so the velocity ratios dφ/dθ, dψ/dθ and the pin forces "
-            f"are unbounded there"
+            f"a dead point at {at}: the transmission angle is 0 or π, sin(θ + φ − ψ) = "
+            f"{np.ravel(s)[where[0]]:.3g} (|·| < {DEAD_POINT_TOLERANCE:g}): the coupler and the "
+            f"rocker are in line (|AC| = h + b or |h − b|), so the crank cannot drive the linkage "
+            f"there and the velocity ratios dφ/dθ, dψ/dθ and the pin forces are unbounded"
         )
 
 
@@ -469,7 +480,7 @@ def inverse_dynamics(lb: FourBar, theta, theta_dot, theta_ddot, branch: str = "o
     ``"constrained_lagrange"`` (:func:`constrained_lagrange_equations`); all agree to
     rounding. The pin forces are always Newton–Euler's.
 
-    Raises ValueError when the linkage cannot close at θ, at a toggle (sin(θ + φ − ψ) ≈ 0)
+    Raises ValueError when the linkage cannot close at θ, at a dead point (sin(θ + φ − ψ) ≈ 0)
     and for an unknown branch or method.
 
     >>> lb = FourBar(1.0, 3.0, 2.5, 3.0, 1.0, 2.0, 1.5)
@@ -494,7 +505,7 @@ def inverse_dynamics(lb: FourBar, theta, theta_dot, theta_ddot, branch: str = "o
             out[:, block] = _evaluate(lb, *(x[block] for x in flat), sign, method)
     except ValueError:  # say which entries of the whole input fail, not of one block
         _phi, _psi, unit = _closure(lb, theta, sign)
-        _check_toggle(theta, unit)
+        _check_dead_point(theta, unit)
         raise
     values = {name: _out(row.reshape(shape)) for name, row in zip(_OUTPUTS, out, strict=True)}
     result = {k: values[k] for k in _OUTPUTS[:7]}
@@ -512,7 +523,7 @@ def _evaluate(lb, theta, theta_dot, theta_ddot, sign, method):
     """The rows of :data:`_OUTPUTS` for 1-D arrays of crank states."""
     shape = theta.shape
     phi, psi, unit = _closure(lb, theta, sign)
-    _check_toggle(theta, unit)
+    _check_dead_point(theta, unit)
     params = lb.values
     dphi, dpsi = _broadcast(_f("ratios")(unit, params), shape)
     ddphi, ddpsi = _broadcast(_f("ratios_second")(unit, [dphi, dpsi], params), shape)
@@ -533,6 +544,25 @@ def _evaluate(lb, theta, theta_dot, theta_ddot, sign, method):
     return [tau, phi, psi, phi_dot, psi_dot, phi_ddot, psi_ddot, *x[:8]]
 
 
+def transmission_angle_at(lb: FourBar, theta):
+    """The transmission angle μ (radians, in [0, π]) at crank angle θ: the angle at B between
+    the coupler and the rocker, :func:`lib.fourbar.kinematics.transmission_angle` lambdified.
+    The same on both branches (they are mirror images across AC). θ may be an array.
+
+    Raises ValueError where the linkage cannot close at θ (as :func:`closure` does).
+
+    >>> lb = FourBar(1.0, 3.0, 2.5, 3.0, 1.0, 2.0, 1.5)
+    >>> [round(float(x), 6) for x in np.degrees(transmission_angle_at(lb, [0.0, np.pi]))]
+    [41.409622, 92.865984]
+    """
+    lb = require_fourbar(lb)
+    theta = _angles(theta, "theta")
+    _closure(lb, theta, 1.0)  # raises where the linkage cannot close
+    (mu,) = _broadcast(_f("transmission_angle")((np.cos(theta), np.sin(theta)), lb.values),
+                       theta.shape)
+    return _out(mu)
+
+
 def generalized_dynamics(lb: FourBar, theta, branch: str = "open"):
     """The one-coordinate model at crank angle θ: the generalized inertia M(θ), its derivative
     M'(θ) = dM/dθ and the gravity torque V'(θ) = dV/dθ along the closure, so that
@@ -541,7 +571,7 @@ def generalized_dynamics(lb: FourBar, theta, branch: str = "open"):
 
     Lambdified once from the three coefficients of :func:`euler_lagrange_torque` (in the
     ratios φ', ψ', φ'', ψ''). θ may be an array; returns (M, dM, dV). Raises
-    ValueError where :func:`inverse_dynamics` does (no closure, toggle, unknown branch).
+    ValueError where :func:`inverse_dynamics` does (no closure, dead point, unknown branch).
 
     >>> lb = FourBar(1.0, 3.0, 2.5, 3.0, 1.0, 2.0, 1.5)
     >>> M, dM, dV = generalized_dynamics(lb, 0.5)
@@ -553,7 +583,7 @@ def generalized_dynamics(lb: FourBar, theta, branch: str = "open"):
     lb = require_fourbar(lb)
     theta = _angles(theta, "theta")
     _phi_values, _psi_values, unit = _closure(lb, theta, sign)
-    _check_toggle(theta, unit)
+    _check_dead_point(theta, unit)
     dphi, dpsi = _broadcast(_f("ratios")(unit, lb.values), theta.shape)
     ddphi, ddpsi = _broadcast(_f("ratios_second")(unit, [dphi, dpsi], lb.values), theta.shape)
     M, dM, dV = _broadcast(_f("generalized_dynamics")(unit, [dphi, dpsi, ddphi, ddpsi],

@@ -45,7 +45,7 @@ def page(browser):
 
 def _linkages(n):
     """n random linkages that assemble somewhere, with a crank angle where they do, away from
-    the toggles, on a random branch, and a random crank rate and acceleration."""
+    the dead points, on a random branch, and a random crank rate and acceleration."""
     cases = []
     while len(cases) < n:
         a, h, b, g = RNG.uniform(0.5, 3.0, 4)
@@ -60,7 +60,7 @@ def _linkages(n):
         try:
             expected = fourbar.inverse_dynamics(lb, theta, RNG.uniform(-4, 4),
                                                 RNG.uniform(-10, 10), branch)
-        except ValueError:  # does not close there, or a toggle: tried below separately
+        except ValueError:  # does not close there, or a dead point: tried below separately
             continue
         cases.append((lb, theta, branch, expected))
     return cases
@@ -87,7 +87,7 @@ def test_the_four_bar_in_the_browser_is_lib_to_1e9_at_200_linkages_on_both_branc
     assert worst <= RTOL, worst
 
 
-def test_where_the_linkage_cannot_close_or_toggles_the_browser_says_so(page):
+def test_where_the_linkage_cannot_close_or_has_a_dead_point_the_browser_says_so(page):
     lb = fourbar.FourBar(1.0, 3.0, 2.5, 3.0, 1.0, 2.0, 1.5)
     short = fourbar.FourBar(2.0, 1.0, 1.0, 3.0, 1.0, 1.0, 1.0)  # cannot reach at θ = π
     with pytest.raises(ValueError, match="cannot close"):
@@ -96,12 +96,12 @@ def test_where_the_linkage_cannot_close_or_toggles_the_browser_says_so(page):
     assert state["closes"] is False and state["d"] > state["hi"]
     assert page.evaluate("p => fourbar.inverseDynamics(p, Math.PI, 1, 0, 1)",
                          list(short.values)) is None
-    # a toggle: a linkage whose coupler and rocker are aligned at θ = 0 (|AC| = h + b)
-    toggling = fourbar.FourBar(1.0, 1.2, 0.8, 3.0, 1.0, 1.0, 1.0)
-    with pytest.raises(ValueError, match="toggle"):
-        fourbar.inverse_dynamics(toggling, 0.0, 1.0, 0.0)
-    assert page.evaluate("p => fourbar.crankState(p, 0, 1).toggle", list(toggling.values))
-    assert page.evaluate("p => fourbar.crankState(p, 0.5, 1).toggle", list(lb.values)) is False
+    # a dead point: a linkage whose coupler and rocker are in line at θ = 0 (|AC| = h + b)
+    at_dead_point = fourbar.FourBar(1.0, 1.2, 0.8, 3.0, 1.0, 1.0, 1.0)
+    with pytest.raises(ValueError, match="dead point"):
+        fourbar.inverse_dynamics(at_dead_point, 0.0, 1.0, 0.0)
+    assert page.evaluate("p => fourbar.crankState(p, 0, 1).deadPoint", list(at_dead_point.values))
+    assert page.evaluate("p => fourbar.crankState(p, 0.5, 1).deadPoint", list(lb.values)) is False
 
 
 def test_grashof_in_the_browser_is_lib_at_600_linkages_of_every_kind(page):

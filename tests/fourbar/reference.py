@@ -113,7 +113,7 @@ def random_linkage():
 
 
 def sample_states(lb, n, margin=0.1):
-    """n crank angles inside the assembly range, away from the toggles (|sin| ≥ margin)."""
+    """n crank angles inside the assembly range, away from the dead points (|sin| ≥ margin)."""
     ranges = fb.grashof(lb).theta_range
     out = []
     for _ in range(200 * n):
@@ -159,10 +159,10 @@ def plain_at(expr, lb, theta, thd, thdd, branch="open"):
 def grashof_linkages(n, rng):
     """n linkages (lengths only, unit masses) for the Grashof tests, of every kind: random
     lengths (mostly Grashof proper, some non-Grashof), lengths on a grid of quarters (exact in
-    binary: ties between lengths, exact change points s + l = p + q, toggle cosines of exactly
+    binary: ties between lengths, exact change points s + l = p + q, dead-point cosines of exactly
     ±1, so that a range touches 0 or π), change points built exactly with each link the
     shortest, sums off by 1e-13 and 1e-11 relative (inside and outside the change-point
-    tolerance) and toggle cosines 1e-13 and 1e-11 inside ±1 (either side of the 1e-12 slack)."""
+    tolerance) and dead-point cosines 1e-13 and 1e-11 inside ±1 (either side of the 1e-12 slack)."""
     found = []
     while len(found) < n:
         kind = rng.integers(6)
@@ -177,11 +177,11 @@ def grashof_linkages(n, rng):
             s, p, q = np.sort(rng.uniform(0.3, 3.0, 3))
             off = rng.choice([1e-13, -1e-13, 1e-11, -1e-11])
             lengths = rng.permutation([s, p, q, (p + q) * (1 + off) - s])
-        elif kind == 4:  # a toggle cosine exactly ±1: |a − g| = |h − b| or a + g = h + b
+        elif kind == 4:  # a dead-point cosine exactly ±1: |a − g| = |h − b| or a + g = h + b
             a, g, h = rng.integers(1, 13, 3) / 4
             b = rng.choice([h + abs(a - g), h - abs(a - g), a + g - h])
             lengths = [a, h, b, g]
-        else:  # a toggle cosine just inside ±1: (a² + g² − d²)/(2ag) = ±(1 − δ)
+        else:  # a dead-point cosine just inside ±1: (a² + g² − d²)/(2ag) = ±(1 − δ)
             a, g, h = rng.uniform(0.3, 3.0, 3)
             c = rng.choice([-1, 1]) * (1 - rng.choice([1e-13, 1e-11]))
             d = math.sqrt(a * a + g * g - 2 * a * g * c)

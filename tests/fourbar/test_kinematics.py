@@ -67,3 +67,49 @@ def test_symbolic_ratios_solve_the_differentiated_loop():
 def test_docstring_examples():
     result = doctest.testmod(kinematics, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.failed == 0 and result.attempted > 0
+
+
+def _wrap(x):
+    return np.angle(np.exp(1j * np.asarray(x, dtype=float)))
+
+
+def test_the_closure_solved_for_psi_and_phi_gives_both_branches():
+    # A cos x + B sin x = C solved with atan2 − σ arccos, against lib's circle intersection
+    solved = kinematics.closure_solution()
+    args = [S.theta, kinematics.SIGMA, *fb.PARAMETERS[:4]]
+    for lb, thetas in CASES[:80]:
+        for branch, sigma in (("open", 1.0), ("crossed", -1.0)):
+            phi, psi = fb.closure(lb, thetas, branch)
+            for name, angle in (("psi", psi), ("phi", phi)):
+                parts = solved[name]
+                f = sp.lambdify(args, [parts["solution"], parts["A"], parts["B"], parts["C"]])
+                x, A, B, C = (np.asarray(v, dtype=float) + 0 * thetas
+                              for v in f(thetas, sigma, *lb.values[:4]))
+                np.testing.assert_allclose(_wrap(x - angle), 0, atol=1e-7)
+                scale = np.abs(A) + np.abs(B) + np.abs(C)
+                np.testing.assert_allclose((A * np.cos(angle) + B * np.sin(angle) - C) / scale,
+                                           0, atol=1e-12)
+
+
+def test_the_transmission_angle_is_the_angle_between_coupler_and_rocker():
+    for lb, thetas in CASES:
+        for branch in fb.BRANCHES:
+            phi, psi = fb.closure(lb, thetas, branch)
+            A = lb.a * np.stack([np.cos(thetas), np.sin(thetas)])
+            B = A + lb.h * np.stack([np.cos(thetas + phi), np.sin(thetas + phi)])
+            BA, BC = A - B, np.array([[lb.g], [0.0]]) - B
+            cross = BA[0] * BC[1] - BA[1] * BC[0]
+            reference = np.arctan2(np.abs(cross), (BA * BC).sum(axis=0))  # in [0, π]
+            mu = fb.transmission_angle_at(lb, thetas)
+            np.testing.assert_allclose(mu, reference, atol=1e-9)
+            np.testing.assert_allclose(np.sin(mu), np.abs(np.sin(thetas + phi - psi)),
+                                       atol=1e-9)
+
+
+def test_the_running_example_never_reaches_a_dead_point():
+    lb = fb.FourBar(1.0, 3.0, 2.5, 3.0, 1.0, 2.0, 1.5)
+    mu = fb.transmission_angle_at(lb, np.linspace(-np.pi, np.pi, 20001))
+    assert np.degrees(mu.min()) == pytest.approx(41.409622, abs=1e-5)  # at θ = 0, |AC| = g − a
+    assert np.degrees(mu.max()) == pytest.approx(92.865984, abs=1e-5)  # at θ = π, |AC| = g + a
+    with pytest.raises(ValueError, match="cannot close"):
+        fb.transmission_angle_at(fb.FourBar(2.0, 2.0, 2.0, 3.5, 1, 1, 1), np.pi)

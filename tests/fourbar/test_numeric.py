@@ -58,17 +58,18 @@ def test_cannot_close_says_which_condition_and_the_range():
     fb.closure(short, math.pi)
 
 
-def test_toggle_raises_instead_of_huge_numbers():
+def test_dead_point_raises_instead_of_huge_numbers():
     lb = fb.FourBar(2.0, 2.0, 2.0, 3.5, 1, 1, 1)
     end = fb.grashof(lb).theta_range[0][1]
     phi, psi = fb.closure(lb, end)  # the position exists: coupler and rocker aligned
     assert abs(math.sin(end + phi - psi)) < 1e-6
-    with pytest.raises(ValueError, match=r"toggle position at θ = 1\.55.*sin\(θ \+ φ − ψ\)"):
+    with pytest.raises(ValueError, match=r"dead point at θ = 1\.55\d*: the transmission angle is 0 "
+                                         r"or π, sin\(θ \+ φ − ψ\)"):
         fb.inverse_dynamics(lb, end, 1.0, 0.0)
-    with pytest.raises(ValueError, match=r"toggle.*indices \[2\]"):
+    with pytest.raises(ValueError, match=r"dead point.*indices \[2\]"):
         fb.inverse_dynamics(lb, [0.0, 0.5, end], 1.0, 0.0)
     change = fb.FourBar(1.0, 3.0, 2.0, 2.0, 1, 1, 1)  # change point: folds flat at θ = 0
-    with pytest.raises(ValueError, match="toggle"):
+    with pytest.raises(ValueError, match="dead point"):
         fb.inverse_dynamics(change, 0.0, 0.0, 0.0)
 
 
@@ -168,7 +169,7 @@ def test_generalized_dynamics_rebuilds_the_torque_and_M_prime_is_dM_dtheta():
         for branch in fb.BRANCHES:
             try:
                 M, dM, dV = fb.generalized_dynamics(lb, thetas, branch)
-            except ValueError:  # the crossed branch may be near a toggle at these states
+            except ValueError:  # the crossed branch may be near a dead point at these states
                 continue
             assert np.all(M > 0)
             for thd, thdd in ((0.0, 0.0), (1.7, 0.0), (-0.6, 2.3)):

@@ -130,7 +130,8 @@ def test_the_codes_name_the_labels_and_links_once():
 
 
 def test_the_formulas_are_registered_and_lambdified_once():
-    names = ("grashof_sums", "toggle_cosine", "grashof_class", "crank_range")
+    names = ("grashof_sums", "dead_point_cosine", "limit_position_cosine", "grashof_class",
+             "crank_range")
     assert set(names) <= set(numeric.formulas())
     for name in names:
         assert numeric.evaluator(name) is numeric.evaluator(name)
@@ -143,3 +144,71 @@ def test_the_formulas_are_registered_and_lambdified_once():
 def test_docstring_examples():
     result = doctest.testmod(rotatability, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.failed == 0 and result.attempted > 0
+
+
+RUNNING = fb.FourBar(1.0, 3.0, 2.5, 3.0, 1.0, 2.0, 1.5)
+
+
+def _crank_rockers():
+    return [RUNNING] + [lb for lb, _ in CASES if fb.grashof(lb).label == "crank-rocker"]
+
+
+def test_limit_positions_have_crank_and_coupler_in_line_and_the_rocker_at_rest():
+    linkages = _crank_rockers()
+    assert len(linkages) > 10
+    for lb in linkages:
+        for branch in fb.BRANCHES:
+            found = fb.limit_positions(lb, branch)
+            assert set(found) == {"extended", "folded"}
+            for kind, p in found.items():
+                crank = lb.a * np.array([math.cos(p.theta), math.sin(p.theta)])
+                coupler = lb.h * np.array([math.cos(p.theta + p.phi), math.sin(p.theta + p.phi)])
+                assert abs(crank[0] * coupler[1] - crank[1] * coupler[0]) < 1e-10  # in line
+                reach = np.hypot(*(crank + coupler))
+                expected = lb.h + lb.a if kind == "extended" else abs(lb.h - lb.a)
+                assert reach == pytest.approx(expected, abs=1e-10)
+                assert (crank @ coupler > 0) == (kind == "extended")
+                # the rocker stands still there: ψ̇ = ψ' θ̇ from lib's velocity ratios
+                r = fb.inverse_dynamics(lb, p.theta, 1.0, 0.0, branch)
+                assert abs(r["psi_dot"]) < 1e-10
+                assert r["psi"] == pytest.approx(p.psi, abs=1e-12)
+
+
+def test_limit_positions_are_the_rockers_extreme_angles():
+    fine = np.linspace(-np.pi, np.pi, 400_001)
+    for lb in _crank_rockers()[:8]:
+        for branch in fb.BRANCHES:
+            _, psi = fb.closure(lb, fine, branch)
+            psi = np.unwrap(psi)
+            found = fb.limit_positions(lb, branch)
+            ends = sorted(np.angle(np.exp(1j * np.array([psi.min(), psi.max()]))))
+            ours = sorted(p.psi for p in found.values())
+            np.testing.assert_allclose(ours, ends, atol=1e-8)
+
+
+def test_the_running_examples_limit_positions():
+    found = fb.limit_positions(RUNNING)
+    assert found["extended"].theta == pytest.approx(math.acos(0.78125), abs=1e-12)
+    assert found["folded"].theta == pytest.approx(-math.acos(-0.5625), abs=1e-12)
+    with pytest.raises(ValueError, match="unknown branch 'upside'"):
+        fb.limit_positions(RUNNING, "upside")
+
+
+def test_dead_points_have_coupler_and_rocker_in_line():
+    with_dead_points = 0
+    for lb in [lb for lb, _ in CASES] + [fb.FourBar(2.0, 2.0, 2.0, 3.5, 1, 1, 1)]:
+        points = fb.dead_points(lb)
+        label = fb.grashof(lb).label
+        if label in ("crank-rocker", "double-crank"):
+            assert points == (), (label, points)
+            continue
+        for theta in points:
+            d = math.hypot(lb.g - lb.a * math.cos(theta), lb.a * math.sin(theta))
+            assert min(abs(d - (lb.h + lb.b)), abs(d - abs(lb.h - lb.b))) < 1e-9  # |AC|
+            phi, psi = fb.closure(lb, theta)
+            assert abs(math.sin(theta + phi - psi)) < 1e-6
+            with pytest.raises(ValueError, match="dead point"):
+                fb.inverse_dynamics(lb, theta, 1.0, 0.0)
+            with_dead_points += 1
+        assert all(fb.grashof(lb).contains(points)) if points else True
+    assert with_dead_points > 20

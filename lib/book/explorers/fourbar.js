@@ -113,10 +113,10 @@ function render({model, el}) {
     for (let k = 0; k < SAMPLES; k++) {
       const th = 2 * Math.PI * k / (SAMPLES - 1);
       const state = crankState(p, th, sigma);
-      const row = state.closes && !state.toggle ? inverseDynamics(p, th, omega, 0, sigma) : null;
+      const row = state.closes && !state.deadPoint ? inverseDynamics(p, th, omega, 0, sigma) : null;
       if (row === null) {
-        refuse(`The coupler and the rocker line up (transmission angle 0 or π) at θ = ` +
-               `${format(th, 4)} rad: there the crank cannot drive this linkage. Try the ` +
+        refuse(`A dead point at θ = ${format(th, 4)} rad: the coupler and the rocker line up ` +
+               "(transmission angle 0 or π), and there the crank cannot drive this linkage. Try the " +
                "other branch or other lengths.");
         return;
       }
@@ -176,7 +176,7 @@ function render({model, el}) {
     const {p, omega, sigma} = current;
     const th = model.get("theta");
     const state = crankState(p, th, sigma);
-    if (!state.closes || state.toggle) return;  // only between samples that all close
+    if (!state.closes || state.deadPoint) return;  // only between samples that all close
     const row = inverseDynamics(p, th, omega, 0, sigma);
     const q = linkagePoints(p, state);
     const segments = {crank: [q.O, q.A], coupler: [q.A, q.B], rocker: [q.C, q.B]};
@@ -240,7 +240,7 @@ function render({model, el}) {
   });
   model.on("change:theta", () => { theta.set(model.get("theta")); drawFrame(); });
 
-  // the pin-force toggles sit under the plot, where they act
+  // the pin-force check boxes sit under the plot, where they act
   plotPanel.append(node("div", {class: "pmb-checks"}, pins.map(c => c.element)));
   recompute();
 

@@ -18,7 +18,7 @@ What the file holds (:func:`build`):
   (L̄ = T − V + λ c, c = |q1 − q2|² − h²). Parts 1a–1c share them: the three formulations are
   equivalent, so their accelerations are the same.
 - ``exercise2``: ``points`` — per point a linkage (lengths, masses, inertias, gravity), a branch,
-  the crank state θ, θ̇, θ̈ and the closure's φ, ψ and their rates, kept away from toggles; the last
+  the crank state θ, θ̇, θ̈ and the closure's φ, ψ and their rates, kept off dead points; the last
   points are special (:data:`lib.grading.fingerprints.exercise2.SPECIAL_CRANKS`: θ = 0, ±π/2, π and
   where the closure's coefficients vanish, each on both branches) — and ``reference`` τ and the pin
   forces, for the rigid links of the point (``rigid``), for point masses, I1 = I2 = I3 = 0

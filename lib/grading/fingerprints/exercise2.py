@@ -41,7 +41,7 @@ _STATE_KEYS_2 = ("theta", "theta_dot", "theta_ddot", "phi", "phi_dot", "phi_ddot
 
 def _crank_angle(rng, lb, margin=0.1):
     """A crank angle inside one of the linkage's assembly intervals, a share ``margin`` of the
-    interval away from its ends (the toggles)."""
+    interval away from its ends (dead points)."""
     intervals = fourbar.grashof(lb).theta_range
     lengths = np.array([hi - lo for lo, hi in intervals])
     lo, hi = intervals[rng.choice(len(intervals), p=lengths / lengths.sum())]
@@ -65,7 +65,7 @@ def _special_crank(rng, special, lb):
 
 
 def _one_point_2(rng, special=None, branch=None) -> dict:
-    """One well-conditioned exercise 2 point: far from toggles (|sin(θ + φ − ψ)| > 0.3) and from
+    """One well-conditioned exercise 2 point: far from dead points (|sin(θ + φ − ψ)| > 0.3) and from
     a horizontal rocker (|sin ψ| > 0.2, where the seed's rocker potential is unbounded). A
     ``special`` point (:data:`SPECIAL_CRANKS`) has that crank angle, on the given branch."""
     while True:

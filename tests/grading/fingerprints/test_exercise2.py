@@ -1,4 +1,4 @@
-"""lib/grading/fingerprints/exercise2.py: the points assemble, keep away from toggles and
+"""lib/grading/fingerprints/exercise2.py: the points assemble, keep away from dead points and
 include the special cranks on both branches; the reference τ is the one a second formulation
 (Euler–Lagrange) gives; every mistake's fingerprint can be told from the right answer."""
 
@@ -21,7 +21,7 @@ def _linkage(P, i):
                                                         "I1", "I2", "I3", "G")))
 
 
-def test_every_point_closes_the_loop_away_from_toggles(points):
+def test_every_point_closes_the_loop_away_from_dead_points(points):
     P = points
     for i in range(len(P["theta"])):
         a, h, b, g = (float(P[k][i]) for k in "ahbg")

@@ -1,6 +1,6 @@
 """Planted mistakes for lib/fourbar/numeric.py (see tests/mutation_check.py).
 
-The closure formula and its checks (branches, assembly, toggles), the rates formula built
+The closure formula and its checks (branches, assembly, dead points), the rates formula built
 from the ratios and the registration of Grashof's formulas: tests/fourbar/test_numeric.py and
 tests/fourbar/test_rotatability.py must catch each one.
 """
@@ -14,7 +14,7 @@ MUTANTS = [
      "(phi, sp.atan2(ry, rx), hx / h", "(phi, sp.atan(ry / rx), hx / h"),
     ("φ̈ without the θ̇² term", "(r1 * w, r2 * w, r1 * wd + r11 * w**2,",
      "(r1 * w, r2 * w, r1 * wd,"),
-    ("toggle positions not detected", "near = np.abs(s) < TOGGLE_TOLERANCE",
+    ("dead points not detected", "near = np.abs(s) < DEAD_POINT_TOLERANCE",
      "near = np.abs(s) < 0"),
     ("only the upper assembly limit checked", "bad = (d < lo - slack) | (d > hi + slack)",
      "bad = d > hi + slack"),

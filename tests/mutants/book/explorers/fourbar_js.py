@@ -24,7 +24,7 @@ MUTANTS = [
     ("a stale figure next to the message", "    figures.hidden = true;\n",
      "    figures.hidden = false;\n",
      "cannot_close"),
-    ("a toggle position drawn instead of refused",
+    ("a dead point drawn instead of refused",
      "      if (row === null) {\n        refuse(",
      "      if (false) {\n        refuse(",
      "crank_cannot_drive"),
