@@ -26,6 +26,7 @@ from lib.symbols import fourbar as S
 from lib.symbols import t
 
 __all__ = [
+    "COEFFICIENTS",
     "DDPHI",
     "DDPSI",
     "DPHI",
@@ -48,6 +49,11 @@ __all__ = [
 #: ``in_ratios=True`` forms of the symbolic results keep them; :func:`velocity_ratios` and
 #: :func:`acceleration_ratios` give their values in θ, φ, ψ.
 DPHI, DPSI, DDPHI, DDPSI = sp.symbols("phi' psi' phi'' psi''", real=True)
+
+#: Placeholders A, B, C of the closure's scalar equations A cos x + B sin x = C
+#: (:func:`closure_solution`).
+COEFFICIENTS = sp.symbols("A B C", real=True)
+_A, _B, _C = COEFFICIENTS
 
 #: The branch sign σ: +1 on the open branch, −1 on the crossed one (see
 #: :mod:`lib.fourbar.linkage`).
@@ -116,7 +122,8 @@ def closure_solution() -> dict:
 
     σ = +1 on the open branch and −1 on the crossed one (:data:`SIGMA`): the two solutions of
     each equation are the two branches. Returns ``{"psi": {...}, "phi": {...}}``, each with
-    ``"A"``, ``"B"``, ``"C"`` (in θ) and ``"solution"`` (in θ and σ); for the rocker
+    ``"A"``, ``"B"``, ``"C"`` (in θ), ``"form"`` (the solution in the placeholders
+    :data:`COEFFICIENTS` A, B, C and σ) and ``"solution"`` (in θ and σ); for the rocker
     A = 2ab cos θ − 2gb, B = 2ab sin θ, C = a² + b² + g² − h² − 2ag cos θ, for the coupler
     A = 2ah − 2gh cos θ, B = 2gh sin θ, C = b² − a² − g² − h² + 2ag cos θ. The linkage closes
     where |C| ≤ √(A² + B²).
@@ -139,8 +146,9 @@ def closure_solution() -> dict:
         A = sp.factor_terms(equation.coeff(sp.cos(x)))
         B = sp.factor_terms(equation.coeff(sp.sin(x)))
         C = -sp.expand(equation - A * sp.cos(x) - B * sp.sin(x))
-        solution = sp.atan2(B, A) - SIGMA * sp.acos(C / sp.sqrt(A**2 + B**2))
-        out[name] = {"A": A, "B": B, "C": C, "solution": solution}
+        form = sp.atan2(_B, _A) - SIGMA * sp.acos(_C / sp.sqrt(_A**2 + _B**2))
+        out[name] = {"A": A, "B": B, "C": C, "form": form,
+                     "solution": form.xreplace({_A: A, _B: B, _C: C})}
     return out
 
 
