@@ -13,7 +13,8 @@ import lib
 MODULES = sorted(m.name for m in pkgutil.walk_packages(lib.__path__, "lib.")
                  if not m.name.endswith(".__main__"))  # a command, not a library
 # modules whose behaviour is all in figures, commands or tables, without docstring examples
-WITHOUT_EXAMPLES = {"lib", "lib.exercise1", "lib.book", "lib.book.explorers", "lib.book.figures",
+WITHOUT_EXAMPLES = {"lib", "lib.exercise1", "lib.book", "lib.book.explorers", "lib.book.diagrams",
+                    "lib.book.figures",
                     "lib.tasks",
                     "lib.exercise1.system", "lib.exercise1.mistakes", "lib.book.animation",
                     "lib.grade", "lib.grading", "lib.grading.runner", "lib.grading.zygote",

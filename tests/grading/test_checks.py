@@ -283,7 +283,7 @@ def test_the_points_include_the_special_angles_on_both_branches():
     assert 15 <= np.sum(branches == "open") and 15 <= np.sum(branches == "crossed")
 
 
-def test_exercise2_points_close_the_loop_away_from_toggles():
+def test_exercise2_points_close_the_loop_away_from_dead_points():
     P = FINGERPRINTS["exercise2"]["points"]
     th, ph, ps = P["theta"], P["phi"], P["psi"]
     for derivative in (0, 1, 2):  # the loop, its velocity and its acceleration vanish

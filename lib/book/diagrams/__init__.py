@@ -8,6 +8,6 @@ modules directly:
   the origin, v = q̇ − θ̇ J q, and ω
 - :mod:`lib.book.diagrams.free_body`          the four-bar's three links cut free: the pin forces
   F_O … F_C with the book's sign convention, the weights and τ
-- :mod:`lib.book.diagrams.special_positions`  the crank–rocker's transmission angle, its dead
-  points and the rocker's limit positions
+- :mod:`lib.book.diagrams.special_positions`  the crank–rocker's transmission angle and the
+  rocker's limit positions, and a dead point of a linkage that has one
 """
