@@ -371,9 +371,12 @@ def test_pages_load_offline_without_console_errors(browser, served, name):
 
 
 def _pages(html: Path) -> list[str]:
+    """Every page of the book, without the index, the search page and redirects (index.html
+    only forwards to the first chapter)."""
     return sorted(p.relative_to(html).as_posix() for p in html.rglob("*.html")
                   if p.parent.name not in ("_static", "_sources") and p.name not in
-                  ("genindex.html", "search.html"))
+                  ("genindex.html", "search.html")
+                  and 'http-equiv="Refresh"' not in p.read_text()[:2000])
 
 
 def test_no_displayed_equation_is_wider_than_the_text_column_at_1280_px(browser, served, built):
