@@ -165,7 +165,7 @@ def test_animation_page_plays_every_frame_and_stays_under_5_mb(built):
     assert path.stat().st_size < 5_000_000
     # no stray still figure beside the player (a figure left open under to_jshtml): the
     # player's cell shows the player and nothing else; the page's other figures are its own
-    cells = text.split('<div class="cell docutils container"')
+    cells = re.split(r'<div class="cell[^"]*docutils container"', text)
     player = [cell for cell in cells if "_anim_img" in cell]
     assert len(player) == 1 and "../_images/" not in player[0]
 

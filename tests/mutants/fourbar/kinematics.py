@@ -13,7 +13,7 @@ MUTANTS = [
     ("M' without the φ'', ψ'' terms (chain rule cut short)",
      "+ sp.diff(expr, DPHI) * DDPHI + sp.diff(expr, DPSI) * DDPSI)", ")"),
     ("the closure's branch sign flipped in the solved form (open and crossed swapped)",
-     "solution = sp.atan2(B, A) - SIGMA * sp.acos", "solution = sp.atan2(B, A) + SIGMA * sp.acos"),
+     "form = sp.atan2(_B, _A) - SIGMA * sp.acos", "form = sp.atan2(_B, _A) + SIGMA * sp.acos"),
     ("the transmission angle with |AC|² = a² + g² + 2ag cos θ",
      "b**2 - a**2 - g**2 + 2 * a * g * sp.cos(_theta)",
      "b**2 - a**2 - g**2 - 2 * a * g * sp.cos(_theta)"),
