@@ -125,9 +125,12 @@ def _repository_modules() -> set[str]:
             for path in (ROOT / "lib").rglob("*.py")}
 
 
-def _check_imports(folder: Path) -> None:
+def check_imports(folder: Path, shipped_modules: set[str] | None = None) -> None:
     """Refuse an edition whose modules or notebook import a part of ``lib`` it does not ship
-    (``from lib.symbols import ex1`` is fine: ``lib.symbols.ex1`` is not a module)."""
+    (``from lib.symbols import ex1`` is fine: ``lib.symbols.ex1`` is not a module).
+    ``shipped_modules``: the dotted names of what ``folder`` ships (by default the student
+    edition's; :mod:`lib.grading.gradescope` checks its autograder with its own)."""
+    shipped_modules = _STUDENT_MODULES if shipped_modules is None else shipped_modules
     sources = {path: path.read_text() for path in folder.rglob("*.py")}
     for path in folder.rglob("*.ipynb"):
         cells = json.loads(path.read_text())["cells"]
@@ -137,9 +140,9 @@ def _check_imports(folder: Path) -> None:
     for path, source in sources.items():
         for module in sorted(_lib_imports(source)):
             if module in every_module:  # a module (``from lib.book import show`` names one)
-                shipped = module in _STUDENT_MODULES
+                shipped = module in shipped_modules
             else:  # a name inside a module: ``from lib.symbols import ex1``
-                shipped = module.rsplit(".", 1)[0] in _STUDENT_MODULES
+                shipped = module.rsplit(".", 1)[0] in shipped_modules
             if not shipped:
                 raise RuntimeError(f"{path.relative_to(folder)} imports {module}, which the "
                                    "student edition does not ship")
@@ -161,7 +164,7 @@ def build(out: Path) -> Path:
         (folder / "README.md").write_text(README)
         (folder / "requirements.txt").write_text(_requirements())
         (folder / "pyproject.toml").write_text(PYPROJECT)
-        _check_imports(folder)
+        check_imports(folder)
         if out.suffix == ".zip":
             out.unlink(missing_ok=True)
             with zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as archive:

@@ -96,7 +96,7 @@ def test_a_reference_module_is_refused_however_it_is_imported(tmp_path, source, 
     after ``import`` of its package, or inside a function."""
     (tmp_path / "cell.py").write_text(source)
     if refused is None:
-        edition._check_imports(tmp_path)
+        edition.check_imports(tmp_path)
     else:
         with pytest.raises(RuntimeError, match=f"imports {refused}"):
-            edition._check_imports(tmp_path)
+            edition.check_imports(tmp_path)
