@@ -47,6 +47,10 @@ Modules:
   --out grades.csv`` (and a JSON of every part's feedback next to it).
 - :mod:`lib.grading.edition`      the student edition (assignment notebook, checker,
   fingerprints; no reference solutions): ``python -m lib.grading.edition OUT[.zip]``.
+- :mod:`lib.grading.gradescope`   the same grader as a Gradescope autograder:
+  ``python -m lib.grading.gradescope autograder.zip`` (setup.sh, run_autograder, the grader,
+  the student edition); its run grades the one submitted notebook in the sandbox into
+  Gradescope's results.json, one test per part.
 
 The answers (one variable per part, in ``book/assignments/homework.ipynb``)
 ===========================================================================

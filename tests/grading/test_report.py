@@ -104,3 +104,21 @@ def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path, monkeypat
         report.write_csv(target, [_record("ann")])
     assert target.read_text() == "the old grades\n"
     assert os.listdir(tmp_path) == ["g.csv"]
+
+
+def test_the_csv_imports_as_a_moodle_grade_sheet(tmp_path):
+    """What Moodle's CSV grade import (grade/import/csv) needs, as the page "Grading a class"
+    describes it: a header row, one row per student with a unique identifier column to map to
+    the username, email or ID number, and a numeric column per part and for the total (the
+    review and errors columns are left unmapped, "Ignore")."""
+    records = [_record("jdoe", points=2.0), _record("asmith", points=0.5)]
+    report.write_csv(tmp_path / "g.csv", records)
+    with open(tmp_path / "g.csv", newline="", encoding="utf-8") as table:
+        rows = list(csv.reader(table))
+    header, body = rows[0], rows[1:]
+    assert header == ["student", *report.PART_KEYS, "total", "review", "errors"]
+    assert [row[0] for row in body] == ["jdoe", "asmith"]  # one row each, the identifier
+    for row in body:
+        values = dict(zip(header, row, strict=True))
+        parts = [float(values[k]) for k in report.PART_KEYS]
+        assert float(values["total"]) == sum(parts)
