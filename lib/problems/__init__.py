@@ -1,0 +1,26 @@
+"""Practice problems (instructor side): each defined once, in one short file, from which its
+reference derivation, fingerprints, check, grading and place in the student edition follow.
+
+Modules:
+
+- :mod:`lib.problems.spec`         the problem file's pieces (``declare``, ``Lagrangian``,
+  ``Bodies``, ``Closed``, ``Equivalence``, ``Mistake``, ``Problem``) and their validation.
+- :mod:`lib.problems.numbers`      expressions made plain (q, q_dot, q_ddot) and evaluated at
+  points.
+- :mod:`lib.problems.lagrange`     the reference derivation of a T/V system
+  (sympy.physics.mechanics' LagrangesMethod, constraints with multipliers).
+- :mod:`lib.problems.newton_euler` the reference derivation of planar rigid bodies: the wrench
+  balance per body (:mod:`lib.planar`) solved for the pin forces.
+- :mod:`lib.problems.reference`    a problem's seeded points and its (or a mistake's) values
+  there, whatever its system.
+- :mod:`lib.problems.loader`       the problem files of ``lib/problems/practice/`` and of any
+  folder an instructor names.
+- :mod:`lib.problems.fingerprints` ``python -m lib.problems.fingerprints [--check]``: every
+  problem's fingerprints and public description in ``book/practice/fingerprints.json``.
+- :mod:`lib.problems.example`      the instructor's walkthrough problem file, verbatim (the page
+  shows it, a test runs it).
+
+The book's problems are the files of ``lib/problems/practice/`` (one problem each, ``PROBLEM``).
+None of this is in the student edition: the student's side is :mod:`lib.grading.practice`,
+which reads the fingerprints file only.
+"""
