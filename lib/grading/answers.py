@@ -74,8 +74,15 @@ class Exercise:
     the notation table's "in code" column) — and any other with the same :func:`spelling_of`
     (``m_1``, ``θ``), as long as it names one symbol of the exercise only."""
 
-    def __init__(self, namespace, parameters, functions, aliases=None):
-        self.title = "ex1" if namespace is ex1 else "fourbar"
+    def __init__(self, namespace, parameters, functions, aliases=None, title=None,
+                 source=None, angles=("theta",)):
+        self.title = title or ("ex1" if namespace is ex1 else "fourbar")
+        #: how the feedback names where a symbol comes from: "lib.symbols.ex1.{code}"
+        self.source = source or f"lib.symbols.{self.title}.{{code}}"
+        #: the angles whose special values the feedback names a state by
+        self.angles = tuple(angles)
+        #: the exercises whose symbols a wrong name may be ("a symbol of exercise 2")
+        self.others = ()
         self.parameters = {}  # a spelling of a parameter -> key
         self.functions = {}  # a spelling of a function name -> (key, highest order)
         self.book_name = {}  # key -> (sympy name, name in code)
@@ -109,6 +116,17 @@ class Exercise:
         self.symbol = {k: sp.Dummy(k, real=True) for k in self.keys}
         self.key_of = {s: k for k, s in self.symbol.items()}
 
+    @classmethod
+    def declared(cls, title, parameters, functions, aliases=None, source=None,
+                 angles=("theta",)):
+        """An exercise of declared symbols rather than a :mod:`lib.symbols` namespace:
+        ``parameters`` plain names, ``functions`` {name: highest order} (a practice problem's
+        symbols, from its fingerprints)."""
+        table = [_Declared(n, sp.Symbol(n)) for n in parameters]
+        table += [_Declared(n, sp.Function(n)(sp.Symbol("t"))) for n in functions]
+        return cls(_Table(table), tuple(parameters), dict(functions), aliases, title=title,
+                   source=source, angles=angles)
+
     def parameter(self, name: str):
         """The key of the parameter a name spells, or None."""
         return self.parameters.get(name, self.parameters.get(spelling_of(name)))
@@ -124,7 +142,20 @@ class Exercise:
     def spelled(self, key: str) -> str:
         """How the book writes a symbol: ``f_1x (lib.symbols.ex1.f1x)``."""
         sympy_name, code = self.book_name[key]
-        return f"{sympy_name} (lib.symbols.{self.title}.{code})"
+        return f"{sympy_name} ({self.source.format(code=code)})"
+
+
+@dataclass(frozen=True)
+class _Declared:
+    """A declared symbol, as a row of a namespace's table."""
+
+    name: str
+    symbol: object
+
+
+@dataclass(frozen=True)
+class _Table:
+    table: list
 
 
 EX1 = Exercise(ex1, ("m1", "m2", "h", "g", "f1x", "f1y", "f2x", "f2y"),
@@ -134,6 +165,7 @@ EX1 = Exercise(ex1, ("m1", "m2", "h", "g", "f1x", "f1y", "f2x", "f2y"),
 EX2 = Exercise(fourbar, ("a", "h", "b", "g", "m1", "m2", "m3", "I1", "I2", "I3", "G",
                          "F_Ox", "F_Oy", "F_Ax", "F_Ay", "F_Bx", "F_By", "F_Cx", "F_Cy"),
                {"theta": 2, "phi": 2, "psi": 2, "tau": 0})
+EX1.others, EX2.others = (EX2,), (EX1,)
 PINS = ("F_Ox", "F_Oy", "F_Ax", "F_Ay", "F_Bx", "F_By", "F_Cx", "F_Cy")
 _INERTIAS = ("I1", "I2", "I3")
 
@@ -376,10 +408,10 @@ def _unknown_symbol(s, exercise) -> str:
 def _did_you_mean(name: str, exercise) -> str:
     """A hint for a name the exercise does not have: the book's spelling of the symbol it is
     closest to (same letters up to case, or nearly), or the other exercise's, or nothing."""
-    other = EX2 if exercise is EX1 else EX1
-    if (len(name) > 1 or name.isupper()) and (other.parameter(name) or other.function(name)):
-        key = other.parameter(name) or other.function(name)[0]
-        return f" (a symbol of exercise {1 if other is EX1 else 2}, {other.spelled(key)})"
+    for other in exercise.others:
+        if (len(name) > 1 or name.isupper()) and (other.parameter(name) or other.function(name)):
+            key = other.parameter(name) or other.function(name)[0]
+            return f" (a symbol of exercise {1 if other is EX1 else 2}, {other.spelled(key)})"
     keys = {**exercise.parameters, **{k: v[0] for k, v in exercise.functions.items()}}
     folded = {spelling.casefold(): key for spelling, key in keys.items()}
     key = folded.get(spelling_of(name).casefold())

@@ -39,6 +39,7 @@ import numpy as np
 
 import lib
 from lib import homework
+from lib.grading import practice, registry
 from lib.grading.equations import grade_2a, grade_motion
 from lib.grading.feedback import Result, Undecided, Wrong, text_of
 from lib.grading.forces import grade_2b
@@ -50,6 +51,7 @@ __all__ = [
     "TIME_LIMIT",
     "WIDTH",
     "Result",
+    "arrays",
     "TimeLimit",
     "check",
     "grade",
@@ -81,32 +83,45 @@ def load_fingerprints(path=None) -> dict:
 @functools.lru_cache(maxsize=8)
 def _load(path: str) -> dict:
     with open(path, encoding="utf-8") as file:
-        return _arrays(json.load(file))
+        return arrays(json.load(file))
 
 
-def _arrays(value):
+def arrays(value):
+    """JSON values with their number lists as numpy arrays."""
     if isinstance(value, dict):
-        return {k: _arrays(v) for k, v in value.items()}
+        return {k: arrays(v) for k, v in value.items()}
     if isinstance(value, list) and value and all(isinstance(x, (int, float)) for x in value):
         return np.array(value, dtype=float)
     if isinstance(value, list):
-        return [_arrays(v) for v in value]
+        return [arrays(v) for v in value]
     return value
 
 
 # =========================================================================== the verdicts
 def grade(part: str, answer, fingerprints: dict | None = None) -> Result:
-    """Judge ``answer`` to ``part`` ("1a" ... "2b") against the fingerprints (default:
-    :func:`load_fingerprints`). Never raises: a malformed answer is ``wrong`` with the reason,
+    """Judge ``answer`` to ``part`` ("1a" ... "2b", or a practice problem's key:
+    :mod:`lib.grading.registry`) against the fingerprints (default: :func:`load_fingerprints`,
+    and for a problem :func:`lib.grading.practice.load`; a practice fingerprints dict may be
+    given instead). Never raises: a malformed answer is ``wrong`` with the reason,
     a time-out or an internal failure ``undecided``; an unknown part is ``wrong`` with a list
     of the parts."""
-    if not isinstance(part, str) or part not in PARTS:
-        label = part[:20] if isinstance(part, str) else type(part).__name__
+    problems = fingerprints if isinstance(fingerprints, dict) and "problems" in fingerprints \
+        else None
+    try:
+        known = registry.entry(part, problems)
+    except (KeyError, TypeError):
+        known = None
+    if known is None:
+        label = part[:40] if isinstance(part, str) else type(part).__name__
+        others = practice.keys(problems)
         return Result(label, "wrong", 0, 0,
-                      f"There is no part {label!r}; the parts are {', '.join(PARTS)}.")
-    max_points = homework.part(part).points
+                      f"There is no part {label!r}; the parts are {', '.join(PARTS)}"
+                      + (f", and the practice problems {', '.join(others)}." if others else "."))
+    max_points = known.points
     try:
         with time_limit(TIME_LIMIT):
+            if known.kind != "homework":
+                return practice.grade_problem(part, answer, problems or practice.load())
             fp = load_fingerprints() if fingerprints is None else fingerprints
             return _GRADERS[part](answer, fp)
     except TimeLimit:

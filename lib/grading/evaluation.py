@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
-from lib.grading.answers import EX1, Exercise, Plain, labelled
+from lib.grading.answers import Exercise, Plain, labelled
 from lib.grading.feedback import Wrong, state_text, text_of
 
 __all__ = ["COLLAPSE", "Compiled", "agreement", "check_rank", "compare", "compile_answer",
@@ -80,7 +80,7 @@ class Compiled:
 def compile_answer(plain: Plain, exercise: Exercise) -> Compiled:
     """:class:`Compiled` of an answer's expressions, lambdified once per answer (a small cache:
     a proof evaluates its own answers 1a–1c again)."""
-    key = (exercise is EX1, tuple(plain.exprs))
+    key = (exercise.title, tuple(plain.exprs))
     cached = _COMPILED.get(key)
     if cached is None:
         cached = Compiled(plain, exercise)
@@ -251,7 +251,7 @@ def check_rank(solution, unknowns, points, exercise, name, what):
     state and the likely cause; an equation unbounded at a state is not defined there."""
     if solution.unbounded is not None and solution.unbounded.any():
         p, row = (int(i) for i in np.argwhere(solution.unbounded)[0])
-        at, guess = state_text(points, p, "divided")
+        at, guess = state_text(points, p, "divided", exercise.angles)
         raise Wrong(f"At {at} equation {row + 1} of {name} is unbounded{guess}: far larger "
                     "than at every other test state, it is not defined there, where the "
                     "reference's equations are. Do not divide an equation by a factor that "
@@ -266,7 +266,7 @@ def check_rank(solution, unknowns, points, exercise, name, what):
                     f"{len(unknowns)} unknowns).")
     p = int(np.nonzero(lost)[0][0])
     keys = [k for k, ok in zip(unknowns, solution.determined_at[p], strict=True) if not ok]
-    at, guess = state_text(points, p)
+    at, guess = state_text(points, p, angles=exercise.angles)
     raise Wrong(f"At {at} your equations do not determine {labelled(exercise, keys)}{guess}: "
                 f"{name} loses rank there ({int(lost.sum())} of "
                 f"{len(lost)} test states), while the reference's equations determine "

@@ -98,10 +98,27 @@ def _angle_text(value: float) -> str:
     return f"{value:.4g}"
 
 
-def state_text(points, p: int, how: str = "multiplied") -> tuple[str, str]:
+_LETTERS = {"theta": "θ", "phi": "φ", "psi": "ψ", "beta": "β", "alpha": "α"}
+
+
+def _angle_name(key: str) -> str:
+    """θ1 for "theta1", φ for "phi"."""
+    for word, letter in _LETTERS.items():
+        if key.startswith(word):
+            return letter + key[len(word):]
+    return key
+
+
+def state_text(points, p: int, how: str = "multiplied",
+               angles=("theta",)) -> tuple[str, str]:
     """The state at point p for the feedback, and a guess at the factor that vanishes there:
-    ("θ = π/2", " (multiplied by cos θ?)")."""
-    theta = float(points["theta"][p])
-    guess = f" ({how} by cos θ?)" if abs(np.cos(theta)) < 1e-9 else \
-        f" ({how} by sin θ?)" if abs(np.sin(theta)) < 1e-9 else ""
-    return f"θ = {_angle_text(theta)}", guess
+    ("θ = π/2", " (multiplied by cos θ?)"). With several angles, the one at a special value
+    (or the first) names the state."""
+    angles = [a for a in angles if a in points] or ["theta"]
+    special = [a for a in angles if min(abs(np.cos(float(points[a][p]))),
+                                        abs(np.sin(float(points[a][p])))) < 1e-9]
+    key = (special or angles)[0]
+    theta, name = float(points[key][p]), _angle_name(key)
+    guess = f" ({how} by cos {name}?)" if abs(np.cos(theta)) < 1e-9 else \
+        f" ({how} by sin {name}?)" if abs(np.sin(theta)) < 1e-9 else ""
+    return f"{name} = {_angle_text(theta)}", guess

@@ -120,16 +120,14 @@ def accelerations_of(symbols) -> list:
     return [q.diff(t, 2) for q in _coordinates(symbols)]
 
 
-def _with_constraints(system, symbols):
-    eqs = list(_equations(system, symbols))
-    eqs += [c.diff(t, 2) for c in system.constraints]
-    return eqs
-
-
-def motion(system, symbols, P) -> dict:
-    """The accelerations (``x_ddot``, ...) and multipliers at the points."""
+def motion(system, symbols, P, kinematics=None) -> dict:
+    """The accelerations (``x_ddot``, ...) and multipliers at the points; ``kinematics`` are
+    the constraints whose c̈ = 0 completes the equations (default: the system's own — a
+    mistake's variant keeps the statement's, as the checker adds them to an answer)."""
     unknowns = [*accelerations_of(symbols), *system.multipliers]
-    A, b = _linear([plain(e) for e in _with_constraints(system, symbols)],
+    kinematics = system.constraints if kinematics is None else kinematics
+    eqs = [*_equations(system, symbols), *(c.diff(t, 2) for c in kinematics)]
+    A, b = _linear([plain(e) for e in eqs],
                    [plain(u) for u in unknowns])
     return _solve_at(A, b, P, [plain(u) for u in unknowns])
 

@@ -157,10 +157,11 @@ def values(problem, P, system=None, parameters=None) -> dict:
     if isinstance(system, Bodies):
         solved = newton_euler.solve(system, s, P)
         return {k: solved[k] for keys in quantities(problem).values() for k in keys}
+    kinematics = problem.system.constraints
     if problem.kind == "motion":
-        return lagrange.motion(system, s, P)
+        return lagrange.motion(system, s, P, kinematics)
     if isinstance(problem.determine, dict):
-        solved = lagrange.motion(system, s, P)
+        solved = lagrange.motion(system, s, P, kinematics)
         columns = dict(P) | solved
         names = list(problem.determine)
         table = evaluate([plain(problem.determine[k]) for k in names], columns)

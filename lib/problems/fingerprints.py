@@ -1,0 +1,192 @@
+"""The practice problems' fingerprints: every problem's public description and its reference's
+values at seeded points — numbers and words, never an expression.
+
+    python -m lib.problems.fingerprints                   # writes book/assignments/practice.json
+    python -m lib.problems.fingerprints --check           # exit 1 if it differs from a fresh build
+    python -m lib.problems.fingerprints --folder my_problems --out my.json   # an instructor's
+
+The file sits next to the homework's fingerprints (``book/assignments/``), the folder the
+student edition ships and the grader's sandbox exposes: the checker reads both from there.
+Its format (:func:`build`)::
+
+    {"about", "format": 1, "seed", "tolerance",
+     "problems": {key: {"key", "title", "statement" (Markdown), "points", "kind"
+                        ("motion" | "quantities" | "equivalence"), "hint",
+                        "symbols": [{"name", "role"}, ...]   (declared order),
+                        "angles": names whose special values the points hold,
+                        "quantities": {name: [component keys]},  "multipliers": [names],
+                        "points": {column: [numbers]}, "reference": {key: [numbers]},
+                        "constraints": [{"A": {q_ddot key: [numbers]}, "b": [numbers]}],
+                        "mistakes": [{"id": "<key>.<id>", "name", "hint", "values"}],
+                        equivalence only: "a", "b", "identity_points"}}}
+
+Each problem's points come from its own seed (the file's seed and its key), so adding a
+problem leaves the others' numbers as they were. Numbers are rounded to 12 significant digits.
+
+>>> data = build()
+>>> sorted(data["problems"])[:2], data["problems"]["slider_crank_closure"]["kind"]
+(['cart_pendulum_cartesian', 'cart_pendulum_equivalence'], 'quantities')
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import json
+import math
+import sys
+import zlib
+from pathlib import Path
+
+import numpy as np
+
+from lib.problems import lagrange, loader, reference
+from lib.problems.spec import Lagrangian, ProblemError
+
+__all__ = ["PATH", "POINTS", "SEED", "build", "describe", "differences", "main", "write"]
+
+PATH = Path(__file__).resolve().parents[2] / "book" / "assignments" / "practice.json"
+SEED = 20250115
+POINTS = 24  # random points per problem; 4 special ones per angle come on top
+IDENTITY_POINTS = 24
+TOLERANCE = {"relative": 1e-6, "mistake": 1e-4, "loose": 1e-3, "agreement": 0.8,
+             "identity": 1e-8}
+DIGITS = 12
+
+
+def _rounded(value):
+    if isinstance(value, dict):
+        return {k: _rounded(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)) and value and isinstance(value[0], (str, dict)):
+        return [_rounded(v) for v in value]
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return [float(f"{float(x):.{DIGITS}g}") for x in np.ravel(value)]
+    if isinstance(value, (float, np.floating)):
+        return float(f"{float(value):.{DIGITS}g}")
+    return value
+
+
+def _seed(seed: int, key: str) -> int:
+    return seed + zlib.crc32(key.encode())
+
+
+def describe(problem) -> dict:
+    """A problem's public description: what the student sees and the checker needs, no
+    values."""
+    return {"key": problem.key, "title": problem.title, "statement": problem.statement,
+            "max_points": problem.points, "kind": problem.kind, "hint": problem.hint,
+            "symbols": [{"name": n, "role": r} for n, r, _ in problem.symbols.entries],
+            "angles": reference.angle_keys(problem),
+            "quantities": reference.quantities(problem) if problem.kind != "equivalence"
+            else {},
+            "multipliers": [problem.symbols.name_of(q) for q in
+                            getattr(problem.system, "multipliers", ())]}
+
+
+def _entry(problem, by_key, seed) -> dict:
+    rng = np.random.default_rng(_seed(seed, problem.key))
+    out = describe(problem)
+    if problem.kind == "equivalence":
+        system = problem.system
+        for side in (system.a, system.b):
+            if side not in by_key:
+                raise ProblemError(f"problem {problem.key!r}: its equivalence names {side!r}, "
+                                   "which is no problem")
+        out |= {"a": system.a, "b": system.b,
+                "identity_points": reference.identity_points(
+                    problem, by_key[system.a], by_key[system.b], rng, IDENTITY_POINTS)}
+        return out
+    P = reference.points(problem, rng, POINTS)
+    out["points"] = P
+    out["reference"] = reference.values(problem, P)
+    if problem.kind == "motion" and isinstance(problem.system, Lagrangian):
+        out["constraints"] = lagrange.constraint_rows(problem.system, problem.symbols, P)
+    out["mistakes"] = [{"id": f"{problem.key}.{m.id}", "name": m.name, "hint": m.hint,
+                        "values": reference.mistake_values(problem, m, P)}
+                       for m in problem.mistakes]
+    return out
+
+
+@functools.lru_cache(maxsize=8)
+def _build(folders: tuple, seed: int) -> dict:
+    every = loader.problems(folders)
+    by_key = {p.key: p for p in every}
+    data = {
+        "about": "Fingerprints of the practice problems: their statements and values at seeded "
+                 "points, no expressions. Generated by `python -m lib.problems.fingerprints`; "
+                 "do not edit by hand.",
+        "format": 1, "seed": seed, "tolerance": TOLERANCE,
+        "problems": {p.key: _entry(p, by_key, seed) for p in every},
+    }
+    return _rounded(data)
+
+
+def build(folders=(), seed: int = SEED) -> dict:
+    """The fingerprints of the book's problems and those of ``folders``."""
+    return _build(tuple(str(Path(f).resolve()) for f in folders), seed)
+
+
+def _text(data) -> str:
+    return json.dumps(data, ensure_ascii=False, separators=(",", ":")) + "\n"
+
+
+def write(path: Path = PATH, folders=(), seed: int = SEED) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(_text(build(folders, seed)), encoding="utf-8")
+    return path
+
+
+def differences(on_disk, fresh, where="", rtol=1e-9) -> list[str]:
+    """Where two fingerprint structures differ (numbers to a relative ``rtol``)."""
+    if isinstance(fresh, dict):
+        if not isinstance(on_disk, dict) or on_disk.keys() != fresh.keys():
+            return [f"{where or 'top'}: keys differ"]
+        return [d for k in fresh for d in differences(on_disk[k], fresh[k], f"{where}/{k}", rtol)]
+    if isinstance(fresh, list):
+        if not isinstance(on_disk, list) or len(on_disk) != len(fresh):
+            return [f"{where}: lengths differ"]
+        return [d for i, (a, b) in enumerate(zip(on_disk, fresh, strict=True))
+                for d in differences(a, b, f"{where}[{i}]", rtol)]
+    if isinstance(fresh, float) and isinstance(on_disk, (int, float)):
+        ok = math.isclose(on_disk, fresh, rel_tol=rtol, abs_tol=1e-300)
+        return [] if ok else [f"{where}: {on_disk!r} != {fresh!r}"]
+    return [] if on_disk == fresh else [f"{where}: {on_disk!r} != {fresh!r}"]
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m lib.problems.fingerprints",
+                                     description="Write the practice problems' fingerprints.")
+    parser.add_argument("--check", action="store_true",
+                        help="do not write: exit 1 if the file differs from a fresh build")
+    parser.add_argument("--folder", action="append", type=Path, default=[],
+                        help="a folder of problem files to add to the book's (repeatable)")
+    parser.add_argument("--out", type=Path, default=PATH, help=f"the file (default {PATH})")
+    args = parser.parse_args(argv)
+    try:
+        fresh = build(args.folder)
+    except ProblemError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    if args.check:
+        try:
+            on_disk = json.loads(args.out.read_text(encoding="utf-8"))
+        except (OSError, ValueError) as error:
+            print(f"{args.out}: cannot read it ({error}); run python -m lib.problems.fingerprints")
+            return 1
+        found = differences(on_disk, fresh)
+        if found:
+            print(f"{args.out} differs from a fresh build ({len(found)} differences), e.g.:")
+            print("\n".join(found[:10]))
+            return 1
+        print(f"{args.out} is up to date")
+        return 0
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(_text(fresh), encoding="utf-8")
+    print(f"wrote {args.out} ({len(fresh['problems'])} problems, "
+          f"{args.out.stat().st_size / 1000:.0f} kB)")
+    return 0
+
+
+if __name__ == "__main__":  # importing this module (pkgutil, doctest collection) runs nothing
+    sys.exit(main())
