@@ -1,8 +1,12 @@
 """The instructor's grader: every submitted notebook, run in a sandbox and graded, into a CSV.
 
     python -m lib.grade SUBMISSIONS... --out grades.csv [--feedback grades.json]
-                        [--jobs N] [--timeout S] [--cell-timeout S] [--memory MB]
-                        [--unsafe-no-isolation]
+                        [--parts KEY,KEY...] [--jobs N] [--timeout S] [--cell-timeout S]
+                        [--memory MB] [--unsafe-no-isolation]
+
+``--parts`` lists the assignment's keys — the homework's parts (the default: 1a ... 2b) and
+practice problems alike (:mod:`lib.grading.registry`), each graded from its variable
+``answer_<key>`` by the same judge.
 
 SUBMISSIONS are notebooks or folders of them (:mod:`lib.grading.roster`: every entry of a
 folder is graded or listed with the reason it is not — links are never followed; the student
@@ -43,13 +47,13 @@ import threading
 import time
 from pathlib import Path
 
-from lib.grading import report, roster
+from lib.grading import registry, report, roster
 from lib.grading.judge import DEFAULT_SECONDS as JUDGE_SECONDS
-from lib.homework import PARTS
 
 ROOT = Path(__file__).resolve().parent.parent
-PART_KEYS = tuple(p.key for p in PARTS)
-MAX_POINTS = {p.key: p.points for p in PARTS}
+#: The homework's parts: the assignment unless ``--parts`` lists others.
+PART_KEYS = registry.HOMEWORK
+MAX_POINTS = {key: registry.entry(key).points for key in PART_KEYS}
 _RESULT, _KERNEL = "RESULT ", "KERNEL "
 WORKER_START_SECONDS = 120.0  # importing sympy and the checker in a fresh worker
 
@@ -67,6 +71,21 @@ def _positive(kind, what):
     return parse
 
 
+def parts_argument(text: str) -> tuple:
+    """``--parts``: comma-separated keys, each a homework part or a practice problem."""
+    keys = tuple(k.strip() for k in text.split(",") if k.strip())
+    known = registry.entries()
+    unknown = [k for k in keys if k not in known]
+    if not keys or unknown or len(set(keys)) != len(keys):
+        raise argparse.ArgumentTypeError(
+            f"must be distinct keys among {', '.join(known)}; got {text!r}")
+    return keys
+
+
+def max_points(key: str) -> float:
+    return registry.entry(key).points
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="python -m lib.grade", description=__doc__.splitlines()[0],
@@ -78,6 +97,10 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--out", required=True, type=Path, help="the CSV to write")
     parser.add_argument("--feedback", type=Path,
                         help="the JSON of every part's feedback (default: next to --out)")
+    parser.add_argument("--parts", type=parts_argument, default=PART_KEYS,
+                        help="the assignment's keys, comma-separated: homework parts and "
+                             "practice problems (default: the homework's, "
+                             f"{','.join(PART_KEYS)})")
     parser.add_argument("--jobs", type=_positive(int, "a whole number"),
                         default=os.cpu_count() or 1,
                         help="notebooks graded at once (default: the number of CPUs)")
@@ -97,17 +120,19 @@ def _parser() -> argparse.ArgumentParser:
 
 # ----------------------------------------------------------------------------- one notebook
 def grade_notebook(path, *, timeout: float, cell_timeout: float, memory_mb: int, judge,
-                   isolate: bool = True, on_kernel=None) -> dict:
-    """Run one notebook and grade its answers' texts with ``judge`` (a
-    :class:`lib.grading.judge.Judge`): the record the CSV and JSON are made of."""
+                   isolate: bool = True, on_kernel=None, parts: tuple = PART_KEYS) -> dict:
+    """Run one notebook and grade the answers' texts of the assignment's ``parts`` with
+    ``judge`` (a :class:`lib.grading.judge.Judge`): the record the CSV and JSON are made of."""
     from lib.grading.runner import run_submission
 
+    keys = parts
     submission = run_submission(path, timeout=timeout, cell_timeout=cell_timeout,
                                 memory_bytes=memory_mb * 2**20, isolate=isolate,
-                                on_kernel=on_kernel)
+                                on_kernel=on_kernel,
+                                names=tuple(registry.answer_name(k) for k in keys))
     parts = {}
-    for key in PART_KEYS:
-        name = f"answer_{key}"
+    for key in keys:
+        name = registry.answer_name(key)
         if name in submission.texts:
             parts[key] = judge.grade(key, submission.texts[name])
         else:
@@ -116,21 +141,21 @@ def grade_notebook(path, *, timeout: float, cell_timeout: float, memory_mb: int,
 
 
 def _zero(key, verdict, feedback) -> dict:
-    return {"verdict": verdict, "points": 0.0, "max_points": MAX_POINTS[key],
+    return {"verdict": verdict, "points": 0.0, "max_points": max_points(key),
             "feedback": feedback, "mistakes": []}
 
 
 def _record(student, path, parts, errors, elapsed) -> dict:
     return {"student": student, "file": str(path), "parts": parts,
             "total": sum(p["points"] for p in parts.values()),
-            "max_total": sum(MAX_POINTS.values()),
+            "max_total": sum(max_points(k) for k in parts),
             "review": [k for k, p in parts.items() if p["verdict"] == "undecided"],
             "errors": list(errors), "elapsed": round(elapsed, 2)}
 
 
-def failed_record(student, path, reason) -> dict:
+def failed_record(student, path, reason, keys: tuple = PART_KEYS) -> dict:
     """The record of a notebook the grader itself could not finish: zero, with the reason."""
-    parts = {key: _zero(key, "missing", f"not graded: {reason}") for key in PART_KEYS}
+    parts = {key: _zero(key, "missing", f"not graded: {reason}") for key in keys}
     return _record(student, path, parts, [reason], 0.0)
 
 
@@ -146,6 +171,7 @@ def _worker_main(argv) -> int:
     parser.add_argument("--cell-timeout", type=float, required=True)
     parser.add_argument("--memory", type=int, required=True)
     parser.add_argument("--unsafe-no-isolation", action="store_true")
+    parser.add_argument("--parts", type=parts_argument, default=PART_KEYS)
     options = parser.parse_args(argv)
     # the worker reads what kernels send (bounded messages, bounded queues): should that ever
     # grow past this, the worker fails alone and the pool gives its notebook zero with the reason
@@ -163,7 +189,7 @@ def _worker_main(argv) -> int:
             record = grade_notebook(path, timeout=options.timeout,
                                     cell_timeout=options.cell_timeout, memory_mb=options.memory,
                                     judge=judge, isolate=not options.unsafe_no_isolation,
-                                    on_kernel=on_kernel)
+                                    on_kernel=on_kernel, parts=options.parts)
             replies.write(_RESULT + json.dumps(record) + "\n")
     return 0
 
@@ -173,22 +199,24 @@ class WorkerFailed(Exception):
 
 
 def worker_command(timeout: float, cell_timeout: float, memory_mb: int,
-                   unsafe: bool = False) -> list[str]:
+                   unsafe: bool = False, parts: tuple = PART_KEYS) -> list[str]:
     return [sys.executable, "-m", "lib.grade", "--worker", "--timeout", str(timeout),
             "--cell-timeout", str(cell_timeout), "--memory", str(memory_mb),
-            *(["--unsafe-no-isolation"] if unsafe else [])]
+            *(["--unsafe-no-isolation"] if unsafe else []),
+            *(["--parts", ",".join(parts)] if tuple(parts) != PART_KEYS else [])]
 
 
 class _Worker:
     """One worker process, its kernel's pid, and line-by-line replies with a deadline."""
 
     def __init__(self, timeout: float, cell_timeout: float, memory_mb: int, log,
-                 unsafe: bool = False):
+                 unsafe: bool = False, parts: tuple = PART_KEYS):
         env = dict(os.environ)
         # the workers import this very lib, wherever it is
         env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")]))
         self.process = subprocess.Popen(
-            worker_command(timeout, cell_timeout, memory_mb, unsafe), stdin=subprocess.PIPE,
+            worker_command(timeout, cell_timeout, memory_mb, unsafe, parts),
+            stdin=subprocess.PIPE,
             stdout=subprocess.PIPE, stderr=log, cwd=ROOT, env=env,
             start_new_session=True)  # its own process group: killed as one
         self.selector = selectors.DefaultSelector()
@@ -252,16 +280,16 @@ class _Worker:
             self.selector.close()
 
 
-def hard_limit(timeout: float) -> float:
+def hard_limit(timeout: float, parts: tuple = PART_KEYS) -> float:
     """Seconds the pool grants one notebook before killing its worker: the notebook's limit,
     the kernel's start, the read-outs and the grading (each part's judge may take its own
     limit), with room for a loaded machine."""
-    return 2 * timeout + 180.0 + len(PART_KEYS) * JUDGE_SECONDS
+    return 2 * timeout + 180.0 + len(parts) * JUDGE_SECONDS
 
 
 def grade_all(paths: list[Path], ids: list[str], *, jobs: int, timeout: float,
               cell_timeout: float, memory_mb: int = 2048, unsafe: bool = False,
-              progress=None) -> list[dict]:
+              progress=None, parts: tuple = PART_KEYS) -> list[dict]:
     """Grade every notebook with ``jobs`` worker processes; records in the order of ``paths``."""
     todo: queue.Queue = queue.Queue()
     for index in range(len(paths)):
@@ -278,14 +306,14 @@ def grade_all(paths: list[Path], ids: list[str], *, jobs: int, timeout: float,
                 break
             try:
                 if worker is None:
-                    worker = _Worker(timeout, cell_timeout, memory_mb, log, unsafe)
-                record = worker.grade(paths[index], hard_limit(timeout))
+                    worker = _Worker(timeout, cell_timeout, memory_mb, log, unsafe, parts)
+                record = worker.grade(paths[index], hard_limit(timeout, parts))
                 record["student"] = ids[index]
             except (WorkerFailed, OSError, ValueError) as error:
                 if worker is not None:
                     worker.kill()
                 worker = None
-                record = failed_record(ids[index], paths[index], str(error))
+                record = failed_record(ids[index], paths[index], str(error), parts)
             records[index] = record
             if progress:
                 progress(record)
@@ -361,7 +389,8 @@ def main(argv=None) -> int:
         records = _grade(found, args, unsafe)
     feedback = args.feedback or args.out.with_suffix(".json")
     cell_timeout = min(args.cell_timeout or args.timeout, args.timeout)
-    report.write_csv(args.out, records, notice=UNSAFE_WARNING if unsafe else None)
+    report.write_csv(args.out, records, notice=UNSAFE_WARNING if unsafe else None,
+                     parts=args.parts)
     report.write_json(feedback, records, {
         "timeout": args.timeout, "cell_timeout": cell_timeout, "memory_mb": args.memory,
         "jobs": args.jobs, "isolation": not unsafe}, skipped=found.skipped)
@@ -390,11 +419,12 @@ def _grade(found, args, unsafe: bool) -> list[dict]:
 
     graded = iter(grade_all([e.copy for e in accepted], [e.student for e in accepted],
                             jobs=args.jobs, timeout=args.timeout, cell_timeout=cell_timeout,
-                            memory_mb=args.memory, unsafe=unsafe, progress=progress))
+                            memory_mb=args.memory, unsafe=unsafe, progress=progress,
+                            parts=args.parts))
     records = []
     for entry in found.entries:
         record = next(graded) if entry.copy is not None \
-            else failed_record(entry.student, entry.source, entry.reason)
+            else failed_record(entry.student, entry.source, entry.reason, args.parts)
         record["file"] = entry.source  # not the private copy
         records.append(record)
     print(f"{len(accepted)} notebooks run in {time.monotonic() - start:.1f} s", flush=True)

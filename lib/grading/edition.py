@@ -27,6 +27,9 @@ ROOT = Path(__file__).resolve().parents[2]
 
 #: Paths relative to the repository (and to the edition): everything a student's notebook may
 #: import or read. The grader's sandbox exposes exactly these to a submission.
+#: The practice problems come in as lib/grading/practice.py, problem_kinds.py and registry.py
+#: (their checks) and book/assignments/practice.json (their statements and fingerprints): never
+#: lib/problems/ (their files and reference derivations).
 STUDENT_FILES = (
     "lib/__init__.py",
     "lib/symbols.py",
@@ -46,7 +49,11 @@ STUDENT_FILES = (
     "lib/grading/wire.py",
     "lib/grading/sympy_text.py",
     "lib/grading/number_sizes.py",
+    "lib/grading/practice.py",
+    "lib/grading/problem_kinds.py",
+    "lib/grading/registry.py",
     "book/assignments/fingerprints.json",
+    "book/assignments/practice.json",
     "book/assignments/homework.ipynb",
 )
 

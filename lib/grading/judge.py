@@ -43,13 +43,12 @@ import sys
 import time
 from pathlib import Path
 
-from lib.homework import PARTS
+from lib.grading import registry
 
 __all__ = ["DEFAULT_MEMORY_MB", "DEFAULT_SECONDS", "Judge", "unjudged"]
 
 ROOT = Path(__file__).resolve().parents[2]
 CHECKER = "lib.grading.checks"
-MAX_POINTS = {p.key: p.points for p in PARTS}
 #: Address space of one answer's child, MB: the server's own is about 400 (sympy, numpy, the
 #: fingerprints), real answers need a few tens more.
 DEFAULT_MEMORY_MB = 1500
@@ -70,7 +69,8 @@ _BOOT = ("import os, sys; sys.path[:0] = sys.argv[1].split(os.pathsep); "
 
 def unjudged(key: str, verdict: str, feedback: str) -> dict:
     """The record of a part the judge gave no points: ``verdict`` and the reason."""
-    return {"verdict": verdict, "points": 0.0, "max_points": MAX_POINTS.get(key, 0),
+    known = registry.entry(key)
+    return {"verdict": verdict, "points": 0.0, "max_points": known.points if known else 0,
             "feedback": feedback, "mistakes": []}
 
 
@@ -230,6 +230,10 @@ def _serve(argv) -> int:
 
     checker = importlib.import_module(options.checker)
     fingerprints = checker.load_fingerprints()
+    if options.checker == CHECKER:  # the practice problems' fingerprints, read once
+        from lib.grading import practice
+
+        practice.keys()
     if options.checker == CHECKER:  # the book's own: trusted to judge its own answers
         _warm(wire, checker, fingerprints)
     gc.freeze()  # the children then do not copy the imported objects' pages to count them

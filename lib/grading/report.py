@@ -104,12 +104,15 @@ def _atomic_write(path: Path, data: bytes) -> None:
         raise
 
 
-def write_csv(path: Path, records: list[dict], notice: str | None = None) -> None:
-    """One row per record: ``student``, the points of each part, ``total``, ``review`` (the
-    undecided parts) and ``errors`` (short; ``notice`` first, when given)."""
+def write_csv(path: Path, records: list[dict], notice: str | None = None,
+              parts: tuple | None = None) -> None:
+    """One row per record: ``student``, the points of each part (``parts``: the assignment's
+    keys, the homework's by default), ``total``, ``review`` (the undecided parts) and
+    ``errors`` (short; ``notice`` first, when given)."""
+    keys = tuple(parts) if parts else PART_KEYS
     table = io.StringIO(newline="")
     writer = csv.writer(table)
-    writer.writerow(["student", *PART_KEYS, "total", "review", "errors"])
+    writer.writerow(["student", *keys, "total", "review", "errors"])
     for record in records:
         parts = record.get("parts", {})
         errors = "; ".join(visible(e) for e in ([notice] if notice else [])
@@ -117,7 +120,7 @@ def write_csv(path: Path, records: list[dict], notice: str | None = None) -> Non
         if len(errors) > ERRORS_CHARS:
             errors = errors[:ERRORS_CHARS - 3] + "..."
         writer.writerow([cell(record.get("student", "")),
-                         *(_points(parts.get(k, {}).get("points", 0)) for k in PART_KEYS),
+                         *(_points(parts.get(k, {}).get("points", 0)) for k in keys),
                          _points(record.get("total", 0)),
                          cell(" ".join(map(str, record.get("review", [])))), cell(errors)])
     _atomic_write(path, table.getvalue().encode("utf-8"))

@@ -66,6 +66,7 @@ class Submission:
     errors: list = field(default_factory=list)  # readable, one line each, in order
     elapsed: float = 0.0
     isolated: bool = True
+    names: tuple = ANSWER_NAMES  # the answer variables taken out
 
 
 
@@ -141,8 +142,10 @@ def _read_cells(path: Path) -> tuple[list[tuple[int, str]] | None, str | None]:
 def run_submission(path, *, timeout: float = 120.0, cell_timeout: float = 60.0,
                    max_output_bytes: int = 10_000_000, memory_bytes: int = 2 * 2**30,
                    startup_timeout: float = 60.0, edition: Path | None = None,
-                   isolate: bool = True, on_kernel=None) -> Submission:
-    """Run the notebook at ``path`` and take its answers out.
+                   isolate: bool = True, on_kernel=None,
+                   names: tuple = None) -> Submission:
+    """Run the notebook at ``path`` and take its answers out: the variables ``names`` (default
+    :data:`ANSWER_NAMES`, the homework's; an assignment of other keys passes its own).
 
     ``timeout`` bounds the student's cells together, ``cell_timeout`` each cell (seconds);
     ``max_output_bytes`` their output together; ``memory_bytes`` all the memory of the
@@ -159,11 +162,12 @@ def run_submission(path, *, timeout: float = 120.0, cell_timeout: float = 60.0,
             raise ValueError(f"run_submission: {name} must be positive, got {value!r}")
     start = time.monotonic()
     path = Path(path)
-    result = Submission(student_id=path.stem, isolated=isolate)
+    result = Submission(student_id=path.stem, isolated=isolate,
+                        names=tuple(names) if names else ANSWER_NAMES)
     cells, problem = _read_cells(path)
     if problem:
         result.errors.append(problem)
-        result.reasons = {name: problem for name in ANSWER_NAMES}
+        result.reasons = {name: problem for name in result.names}
         result.elapsed = time.monotonic() - start
         return result
     kernel = None
@@ -178,7 +182,7 @@ def run_submission(path, *, timeout: float = 120.0, cell_timeout: float = 60.0,
     except Exception as error:  # the grader's own failure: reported, never raised
         result.errors.append(f"the grader could not run the notebook: "
                              f"{type(error).__name__}: {str(error)[:300]}")
-        for name in ANSWER_NAMES:
+        for name in result.names:
             if name not in result.texts:
                 result.reasons.setdefault(name, "not graded: the grader failed (see errors)")
     finally:
@@ -211,7 +215,7 @@ def _run(kernel, cells, result, timeout, cell_timeout, max_output_bytes, startup
         if remaining <= 0:
             stopped = f"the notebook's time limit of {timeout:g} s ran out before cell {number}"
             result.errors.append(stopped)
-            _mark_unrun(cells[index:], unrun)
+            _mark_unrun(cells[index:], unrun, result.names)
             break
         seconds = min(cell_timeout, remaining)
         outcome, size = kernel.execute(source, seconds, max_output_bytes - output)
@@ -232,10 +236,10 @@ def _run(kernel, cells, result, timeout, cell_timeout, max_output_bytes, startup
                                      f"than {READ_OUT_BUDGET:g} s; they are read at the end")
             if not alive:
                 stopped = "the kernel died while the answers were read out"
-                _mark_unrun(cells[index + 1:], unrun)
+                _mark_unrun(cells[index + 1:], unrun, result.names)
                 break
             continue
-        _mark_unrun(cells[index:], unrun)
+        _mark_unrun(cells[index:], unrun, result.names)
         if outcome.status == "died":
             stopped = f"the kernel died in {where} (os._exit? a crash? out of memory?)"
             if kernel.sandbox.memory_events().get("oom_kills"):
@@ -261,18 +265,19 @@ def _run(kernel, cells, result, timeout, cell_timeout, max_output_bytes, startup
     _finish(result, entries, stopped, unrun)
 
 
-def _mark_unrun(cells, unrun: dict):
+def _mark_unrun(cells, unrun: dict, names=ANSWER_NAMES):
     for number, source in cells:
-        for name in ANSWER_NAMES:
+        for name in names:
             if name in source:
                 unrun.setdefault(name, number)
 
 
-def _read_out(kernel, entries: dict, result: Submission, names=ANSWER_NAMES,
+def _read_out(kernel, entries: dict, result: Submission, names=None,
               seconds: float = _READ_OUT_SECONDS) -> tuple[bool, bool]:
     """Ask the kernel for the answers ``names`` (out of band: the reply's user expressions)
     and merge them into ``entries``. (alive, complete): whether the kernel still runs, and
     whether every answer came back."""
+    names = result.names if names is None else names
     expressions = {name: read_out_expression(name) for name in names}
     outcome, _ = kernel.execute("", seconds, float("inf"), expressions)
     if outcome.status != "done" or not isinstance(outcome.reply, dict):
@@ -295,7 +300,7 @@ def _read_out_one_by_one(kernel, entries: dict, result: Submission):
     """After a read-out that failed: each answer alone, so that one that cannot be read out
     (too slow, too large) costs only itself."""
     deadline = time.monotonic() + 2 * _READ_OUT_SECONDS  # for all of them together
-    for name in ANSWER_NAMES:
+    for name in result.names:
         remaining = deadline - time.monotonic()
         if remaining <= 0:
             result.errors.append("no time was left to read the remaining answers one by one")
@@ -306,7 +311,7 @@ def _read_out_one_by_one(kernel, entries: dict, result: Submission):
 
 
 def _finish(result: Submission, entries: dict, stopped: str | None, unrun: dict):
-    for name in ANSWER_NAMES:
+    for name in result.names:
         entry = entries.get(name)
         if entry is None or entry.get("missing"):
             if name in unrun:
