@@ -100,3 +100,41 @@ def test_a_reference_module_is_refused_however_it_is_imported(tmp_path, source, 
     else:
         with pytest.raises(RuntimeError, match=f"imports {refused}"):
             edition._check_imports(tmp_path)
+
+
+def test_the_edition_has_no_problem_file_nor_reference_derivation(folder):
+    names = files(folder)
+    assert not any(n.startswith("lib/problems") for n in names)
+    assert {"lib/grading/practice.py", "lib/grading/problem_kinds.py", "lib/grading/registry.py",
+            "book/assignments/practice.json"} <= names
+
+
+def test_the_practice_fingerprints_hold_values_and_words_only(folder):
+    data = json.loads((folder / "book/assignments/practice.json").read_text())
+    text = json.dumps({k: {f: v for f, v in p.items() if f not in ("statement", "hint",
+                                                                     "title")}
+                       for k, p in data["problems"].items()})
+    for marker in ("sqrt", "Symbol", "sin(", "cos(", "**", "Derivative"):
+        assert marker not in text
+    for problem in data["problems"].values():
+        for mistake in problem.get("mistakes", []):
+            assert set(mistake) == {"id", "name", "hint", "values"}
+
+
+def test_a_practice_problem_is_checked_with_only_the_edition(folder):
+    script = ISOLATED + """
+from lib.grading.checks import check
+from lib.grading.practice import symbols, t
+x, theta, M, m, l, g, F = symbols("cart_pendulum_lagrange")
+check("cart_pendulum_lagrange", [x.diff(t, 2)])
+try:
+    import lib.problems
+except ModuleNotFoundError:
+    print("no problem files")
+"""
+    result = subprocess.run([sys.executable, "-c", script], cwd=folder, capture_output=True,
+                            text=True, timeout=120,
+                            env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(folder)})
+    assert result.returncode == 0, result.stderr
+    assert "✗ cart_pendulum_lagrange — 0/10 points." in result.stdout
+    assert "no problem files" in result.stdout

@@ -1,0 +1,29 @@
+"""Problem files found, and a broken one refused with the reason."""
+
+import pytest
+
+from lib.problems import loader
+from lib.problems.spec import ProblemError
+
+
+def test_the_book_has_its_eight_problems():
+    assert len(loader.problems()) == 8
+
+
+def test_an_instructor_folder_adds_problems_and_a_broken_file_is_named(tmp_path):
+    (tmp_path / "empty.py").write_text("x = 1\n")
+    with pytest.raises(ProblemError, match=r"empty.py: defines no PROBLEM"):
+        loader.problems([tmp_path])
+    (tmp_path / "empty.py").write_text(
+        "from lib.problems.spec import declare\ns = declare(colour='red')\n")
+    with pytest.raises(ProblemError, match=r"empty.py: declare: unknown role 'colour'"):
+        loader.problems([tmp_path])
+    with pytest.raises(ProblemError, match="no such folder"):
+        loader.problems([tmp_path / "nothing"])
+
+
+def test_a_key_must_be_the_file_name(tmp_path):
+    source = (loader.PRACTICE / "slider_crank_closure.py").read_text()
+    (tmp_path / "other_name.py").write_text(source)
+    with pytest.raises(ProblemError, match="it must be the file's name, 'other_name'"):
+        loader.problems([tmp_path])
