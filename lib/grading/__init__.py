@@ -17,6 +17,12 @@ Modules:
 - :mod:`lib.grading.timelimit`    the time limit every sympy call on an answer runs under.
 - :mod:`lib.grading.fourbar_models` exercise 2's inertia models and assembly branches: what an
   answer's agreement with each means (student-side, imported by equations and forces).
+- :mod:`lib.grading.practice`     the practice problems on the student's side: their symbols
+  (``symbols(key)``), statements and checks, from ``book/assignments/practice.json`` alone.
+- :mod:`lib.grading.problem_kinds` the practice problems' judges, one per kind (motion,
+  quantities, equivalence), on the machinery above.
+- :mod:`lib.grading.registry`     every key an answer is checked under — the homework's parts
+  and the practice problems — with its points and kind (check, judge, runner, grader).
 - :mod:`lib.grading.fingerprints` (instructor) computes the fingerprints from the reference
   modules of :mod:`lib` and writes ``book/assignments/fingerprints.json``:
   ``python -m lib.grading.fingerprints``. Not in the student edition.

@@ -37,7 +37,14 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from lib.grading.answers import in_placeholders, labelled, matrix_of, residuals, scalar, spelling_of
-from lib.grading.evaluation import check_rank, compare, compile_answer, linear_system, matches, solve
+from lib.grading.evaluation import (
+    check_rank,
+    compare,
+    compile_answer,
+    linear_system,
+    matches,
+    solve,
+)
 from lib.grading.feedback import Result, Undecided, Wrong, describe, text_of
 from lib.grading.practice import exercise, problem
 from lib.symbols import t
@@ -139,7 +146,7 @@ def _convention(lam, entry, ex) -> str:
 def grade_motion(key, answer, data) -> Result:
     """The accelerations the answer determines, against the reference's at every point."""
     entry, ex = problem(key, data), exercise(key, data)
-    values, lam, plain, note = motion_values(key, answer, data)
+    values, lam, _plain, note = motion_values(key, answer, data)
     tol = data["tolerance"]
     comparison = compare(values, entry["reference"], tol)
     n = len(next(iter(entry["points"].values())))

@@ -143,7 +143,7 @@ def run_submission(path, *, timeout: float = 120.0, cell_timeout: float = 60.0,
                    max_output_bytes: int = 10_000_000, memory_bytes: int = 2 * 2**30,
                    startup_timeout: float = 60.0, edition: Path | None = None,
                    isolate: bool = True, on_kernel=None,
-                   names: tuple = None) -> Submission:
+                   names: tuple | None = None) -> Submission:
     """Run the notebook at ``path`` and take its answers out: the variables ``names`` (default
     :data:`ANSWER_NAMES`, the homework's; an assignment of other keys passes its own).
 

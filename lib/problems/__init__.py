@@ -23,4 +23,8 @@ Modules:
 The book's problems are the files of ``lib/problems/practice/`` (one problem each, ``PROBLEM``).
 None of this is in the student edition: the student's side is :mod:`lib.grading.practice`,
 which reads the fingerprints file only.
+
+>>> from lib.problems import loader
+>>> loader.load("slider_crank_closure").kind
+'quantities'
 """

@@ -17,7 +17,7 @@ L̄ = T − V + λ c, so λ = −λ_LM (:func:`equations`). From the equations:
 >>> x, m, k, F = s
 >>> system = Lagrangian(T=m * s.rate(x)**2 / 2, V=k * x**2 / 2, loads=(Force((x, 0), (F, 0)),))
 >>> equations(system, s)
-[k*x(t) + m*Derivative(x(t), (t, 2)) - F]
+[-F + k*x(t) + m*Derivative(x(t), (t, 2))]
 """
 
 from __future__ import annotations

@@ -4,10 +4,11 @@ key is the file's name.
 
 >>> [p.key for p in problems()][:2]
 ['cart_pendulum_cartesian', 'cart_pendulum_equivalence']
->>> load("no_such_problem")
-Traceback (most recent call last):
-...
-lib.problems.spec.ProblemError: no problem 'no_such_problem' in lib/problems/practice (the problems are cart_pendulum_cartesian, cart_pendulum_equivalence, cart_pendulum_lagrange, cart_pendulum_tension, double_pendulum_pins, slider_crank_closure, slider_crank_pins, slider_crank_torque)
+>>> try:
+...     load("no_such_problem")
+... except ProblemError as error:
+...     print(str(error)[:60])
+no problem 'no_such_problem' in lib/problems/practice (the p
 """
 
 from __future__ import annotations

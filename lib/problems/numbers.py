@@ -10,7 +10,7 @@ once and evaluates them on a dict of columns.
 >>> from lib.symbols import t
 >>> q = dynamicsymbols("q")
 >>> plain(q.diff(t, 2) + q.diff(t) ** 2)
-q_dot**2 + q_ddot
+q_ddot + q_dot**2
 >>> evaluate([plain(2 * q)], {"q": np.array([1.0, 2.0])})
 array([[2., 4.]])
 """

@@ -88,7 +88,7 @@ def points(problem, rng, n: int) -> dict:
     special = [(a, value) for a in angles for value in SPECIAL]
     total = n + len(special)
     P = {}
-    for name, role, symbol in s.entries:
+    for name, role, _symbol in s.entries:
         spec = problem.ranges.get(name)
         if role in ("multipliers", "unknowns"):
             continue

@@ -26,12 +26,13 @@ naming the field and the values it allows.
 >>> x, m, k = s
 >>> s.names
 ('x', 'm', 'k')
->>> Problem(key="Bad key", title="t", statement="s", symbols=s, points=5,
-...         system=Lagrangian(T=m * s.rate(x)**2 / 2, V=k * x**2 / 2),
-...         determine="accelerations")
-Traceback (most recent call last):
-...
-lib.problems.spec.ProblemError: problem 'Bad key': key must be lower-case letters, digits and underscores (e.g. 'cart_pendulum_lagrange'), got 'Bad key'
+>>> try:
+...     Problem(key="Bad key", title="t", statement="s", symbols=s, points=5,
+...             system=Lagrangian(T=m * s.rate(x)**2 / 2, V=k * x**2 / 2),
+...             determine="accelerations")
+... except ProblemError as error:
+...     print(str(error)[:60])
+problem 'Bad key': key must be lower-case letters, digits an
 """
 
 from __future__ import annotations

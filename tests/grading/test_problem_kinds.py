@@ -25,8 +25,8 @@ def test_quantities_credit_each_quantity_and_note_ignored_keys():
 
 
 def test_quantities_refuse_an_unsolved_value():
-    *_, Fox, Foy, Fax, Fay, tau1, tau2 = practice.symbols("double_pendulum_pins")
-    F_O, F_A = double_pendulum()
+    *_, Fox, _Foy, _Fax, _Fay, _tau1, _tau2 = practice.symbols("double_pendulum_pins")
+    _F_O, F_A = double_pendulum()
     result = grade("double_pendulum_pins", {"F_O": (Fox, 0), "F_A": F_A})
     assert "still contains the unknowns F_Ox" in result.feedback
 

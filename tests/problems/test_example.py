@@ -19,7 +19,7 @@ def built(tmp_path_factory):
     folder = tmp_path_factory.mktemp("my_problems")
     (folder / example.FILE_NAME).write_text(example.PROBLEM_FILE)
     out = folder / "practice.json"
-    command = example.BUILD.split()[1:] + ["--out", str(out)]
+    command = [*example.BUILD.split()[1:], "--out", str(out)]
     command[command.index("my_problems")] = str(folder)
     done = subprocess.run([sys.executable, *command], cwd=ROOT, capture_output=True, text=True,
                           timeout=300)
@@ -56,7 +56,8 @@ def test_the_problem_is_a_part_like_any_other(student):
 def test_another_form_is_right(student):
     eqs = student[f"answer_{example.KEY}"]
     theta = student["theta"]
-    other = [sp.expand(-3 * (eqs[1].lhs - eqs[1].rhs)).subs(sp.sin(theta), sp.cos(theta - sp.pi / 2)),
+    shifted = sp.cos(theta - sp.pi / 2)
+    other = [sp.expand(-3 * (eqs[1].lhs - eqs[1].rhs)).subs(sp.sin(theta), shifted),
              sp.Eq(2 * eqs[0].lhs, 2 * eqs[0].rhs)]
     assert checks.grade(example.KEY, other).verdict == "correct"
 

@@ -24,7 +24,7 @@ def test_the_multiplier_convention_is_the_books():
     """L̄ = T − V + λc: the bob's x equation is m ẍ_p = λ ∂c/∂x_p."""
     problem = loader.load("cart_pendulum_cartesian")
     s = problem.symbols
-    x, x_p, y_p, lam, M, m, *_ = s
+    x, x_p, _y_p, lam, _M, m, *_ = s
     eq = lagrange.equations(problem.system, s)[1]
     assert sp.expand(eq - (m * x_p.diff(t, 2) - lam * 2 * (x_p - x))) == 0
 

@@ -3,8 +3,17 @@
 import pytest
 import sympy as sp
 
-from lib.problems.spec import (Bodies, Body, Lagrangian, Mistake, Pin, Problem, ProblemError,
-                               declare, variant)
+from lib.problems.spec import (
+    Bodies,
+    Body,
+    Lagrangian,
+    Mistake,
+    Pin,
+    Problem,
+    ProblemError,
+    declare,
+    variant,
+)
 
 s = declare(coordinates="x", positive="m k", real="F")
 x, m, k, F = s

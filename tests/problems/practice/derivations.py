@@ -24,7 +24,7 @@ def cart_cartesian(scale=1, fixed_pivot=False, constraint=False):
     c = (x_p if fixed_pivot else x_p - x)**2 + y_p**2 - l**2
     T = M * x.diff(t)**2 / 2 + m * (x_p.diff(t)**2 + y_p.diff(t)**2) / 2
     eqs = euler_lagrange(T - m * g * y_p + scale * lam * c, ((x, F), (x_p, 0), (y_p, 0)))
-    return eqs + [sp.Eq(c, 0)] if constraint else eqs
+    return [*eqs, sp.Eq(c, 0)] if constraint else eqs
 
 
 def cart_tension():
@@ -68,7 +68,7 @@ def slider_torque_equation(piston_sign=-1):
 
 
 def slider_pins_equations():
-    theta, a, b, m1, m2, m3, g, sigma, P, Fox, Foy, Fax, Fay, Fbx, Fby, N, tau = \
+    theta, a, b, m1, m2, m3, g, sigma, P, Fox, Foy, Fax, Fay, Fbx, Fby, N, _tau = \
         symbols("slider_crank_pins")
     A = sp.Matrix([a * sp.cos(theta), a * sp.sin(theta)])
     B = sp.Matrix([slider_x((theta, a, b, sigma)), 0])

@@ -11,7 +11,7 @@ KEY = "cart_pendulum_equivalence"
 
 
 def proof():
-    x, x_p, y_p, theta, lam, M, m, l, g, F = symbols(KEY)
+    x, x_p, y_p, theta, lam, M, m, l, _g, _F = symbols(KEY)
     E_a = sp.Matrix([e.lhs - e.rhs for e in cart_lagrange()])
     E_b = [e.lhs - e.rhs for e in cart_cartesian()]
     q_b = sp.Matrix([x, x + l * sp.sin(theta), -l * sp.cos(theta)])

@@ -20,7 +20,7 @@ def test_right_and_in_another_form():
 
 
 def test_multiplied_by_cos_theta_is_refused_and_the_state_named():
-    x, theta, *_ = symbols(KEY)
+    _x, theta, *_ = symbols(KEY)
     eqs = cart_lagrange()
     result = grade(KEY, [eqs[0], sp.cos(theta) * (eqs[1].lhs - eqs[1].rhs)])
     assert result.verdict == "wrong" and "θ = π/2" in result.feedback

@@ -14,7 +14,7 @@ N_VALUE = cart_tension()
 
 
 def test_right_in_any_form():
-    x, x_p, y_p, lam, M, m, l, g, F = symbols(KEY)
+    x, x_p, y_p, _lam, _M, _m, l, _g, _F = symbols(KEY)
     assert grade(KEY, {"N": N_VALUE}).verdict == "correct"
     assert grade(KEY, N_VALUE).verdict == "correct"
     assert grade(KEY, {"n": N_VALUE.subs(l**2, (x_p - x)**2 + y_p**2)}).verdict == "correct"

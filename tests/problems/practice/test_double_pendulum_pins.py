@@ -28,7 +28,7 @@ def test_equations_multiplied_by_cos_theta1_are_refused():
 def test_the_mistakes_are_named():
     result = grade(KEY, {"F_O": F_O, "F_A": -F_A})
     assert result.mistakes == (f"{KEY}.joint_sign",) and result.points == 6
-    assert grade(KEY, dict(zip(("F_O", "F_A"), double_pendulum(-1)))).mistakes == \
+    assert grade(KEY, dict(zip(("F_O", "F_A"), double_pendulum(-1), strict=False))).mistakes == \
         (f"{KEY}.gravity_sign",)
 
 
