@@ -307,7 +307,9 @@ def grade_all(paths: list[Path], ids: list[str], *, jobs: int, timeout: float,
             try:
                 if worker is None:
                     worker = _Worker(timeout, cell_timeout, memory_mb, log, unsafe, parts)
-                record = worker.grade(paths[index], hard_limit(timeout, parts))
+                limit = hard_limit(timeout) if tuple(parts) == PART_KEYS else \
+                    hard_limit(timeout, parts)
+                record = worker.grade(paths[index], limit)
                 record["student"] = ids[index]
             except (WorkerFailed, OSError, ValueError) as error:
                 if worker is not None:

@@ -4,6 +4,7 @@ it gives every notebook its exact score and the reasons, and neither crashes nor
 syntax errors, endless loops, memory blow-ups, enormous output, forged answers, attempts to read
 the reference solutions or start processes, dying kernels and files that are no notebooks."""
 
+import argparse
 import csv
 import hashlib
 import json
@@ -239,6 +240,47 @@ def test_grade_notebook_judges_each_text_and_passes_isolation_down(monkeypatch):
     assert seen["isolate"] is False
     assert record["parts"]["1a"]["feedback"] == "TEXT-1a" and record["total"] == 30
     assert record["parts"]["1b"] == grade._zero("1b", "missing", "not defined")
+
+
+def test_an_assignment_of_practice_problems_goes_through_the_same_grader(monkeypatch):
+    """--parts lists homework parts and problem keys alike: the runner takes out their
+    variables, the judge grades each text by its key, the record and the CSV follow."""
+    from lib.grading import runner
+
+    keys = grade.parts_argument("cart_pendulum_lagrange,1a")
+    seen = {}
+
+    def fake_run(path, **options):
+        seen.update(options)
+        return runner.Submission("ann", texts={"answer_cart_pendulum_lagrange": "TEXT"},
+                                 reasons={"answer_1a": "not defined"})
+
+    class FakeJudge:
+        def grade(self, key, text):
+            return {"verdict": "correct", "points": 10.0, "max_points": 10,
+                    "feedback": f"{key}:{text}", "mistakes": []}
+
+    monkeypatch.setattr(runner, "run_submission", fake_run)
+    record = grade.grade_notebook("ann.ipynb", timeout=1, cell_timeout=1, memory_mb=100,
+                                  judge=FakeJudge(), isolate=False, parts=keys)
+    assert seen["names"] == ("answer_cart_pendulum_lagrange", "answer_1a")
+    assert record["parts"]["cart_pendulum_lagrange"]["feedback"] == "cart_pendulum_lagrange:TEXT"
+    assert record["parts"]["1a"]["verdict"] == "missing" and record["max_total"] == 20
+    assert "--parts" in grade.worker_command(1, 1, 100, parts=keys)
+
+
+def test_parts_must_be_known_keys():
+    with pytest.raises(argparse.ArgumentTypeError, match="must be distinct keys among 1a"):
+        grade.parts_argument("1a,no_such_problem")
+
+
+def test_the_judge_grades_a_practice_problem_from_its_text():
+    from lib.grading import judge, practice, wire
+
+    x, _theta, *_ = practice.symbols("cart_pendulum_lagrange")
+    with judge.Judge(seconds=20) as j:
+        record = j.grade("cart_pendulum_lagrange", wire.dumps([x.diff(practice.t, 2)]))
+    assert record["verdict"] == "wrong" and record["max_points"] == 10
 
 
 def test_odd_names_links_and_text_still_give_whole_files(tmp_path):
