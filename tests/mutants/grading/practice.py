@@ -2,7 +2,8 @@
 Exercise."""
 
 MODULE = "lib/grading/practice.py"
-TESTS = ["tests/grading/test_practice.py", "tests/problems/practice/test_cart_pendulum_lagrange.py"]
+TESTS = ["tests/grading/test_practice.py", "tests/problems/practice/test_cart_pendulum_lagrange.py",
+         "tests/problems/practice/test_cart_pendulum_cartesian.py"]
 MUTANTS = [
     ("masses without their assumptions", "out.append(sp.Symbol(name, positive=True))",
      "out.append(sp.Symbol(name, real=True))"),

@@ -19,11 +19,12 @@ def cart_lagrange(sign=1, cart_in_bob=True):
     return euler_lagrange(T - V, ((x, F), (theta, 0)))
 
 
-def cart_cartesian(scale=1, fixed_pivot=False, constraint=False):
+def cart_cartesian(scale=1, fixed_pivot=False, constraint=False, gravity=1):
     x, x_p, y_p, lam, M, m, l, g, F = symbols("cart_pendulum_cartesian")
     c = (x_p if fixed_pivot else x_p - x)**2 + y_p**2 - l**2
     T = M * x.diff(t)**2 / 2 + m * (x_p.diff(t)**2 + y_p.diff(t)**2) / 2
-    eqs = euler_lagrange(T - m * g * y_p + scale * lam * c, ((x, F), (x_p, 0), (y_p, 0)))
+    eqs = euler_lagrange(T - gravity * m * g * y_p + scale * lam * c,
+                         ((x, F), (x_p, 0), (y_p, 0)))
     return [*eqs, sp.Eq(c, 0)] if constraint else eqs
 
 

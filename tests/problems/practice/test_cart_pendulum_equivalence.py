@@ -42,5 +42,13 @@ def test_an_identity_between_wrong_equations_earns_nothing():
     assert grade(KEY, ANSWER | {"a": cart_lagrange(sign=-1)}).points == 0
 
 
+def test_an_identity_that_holds_between_wrong_answers_earns_nothing():
+    """Both answers with gravity upwards: T = Jᵀ still combines them, but "a" is wrong."""
+    wrong = ANSWER | {"a": cart_lagrange(sign=-1), "b": cart_cartesian(gravity=-1)}
+    result = grade(KEY, wrong)
+    assert result.points == 0
+    assert "the identity holds, but your 'a' is not right" in result.feedback
+
+
 def test_malformed():
     assert "expected a dict" in grade(KEY, [1]).feedback
