@@ -25,6 +25,9 @@ MAX_WORDS = 3000
 # folded (its output shows, its code is one click away) or removed.
 FOLDED = {"hide-input", "hide-cell", "remove-input", "remove-cell"}
 METHOD = "method"
+# The student's own cells of a practice problem (the answer and its check) are shown.
+PRACTICE = "practice"
+MIN_PRACTICE = 2
 BIBLIOGRAPHY = ROOT / "book" / "references.bib"
 
 
@@ -50,8 +53,13 @@ def _admonitions(text: str):
 
 def missing_objectives_or_summary(nb) -> list[str]:
     """The first markdown cell must hold a "Learning objectives" admonition; one of the last two
-    markdown cells must be the summary (a "Summary" heading or admonition)."""
+    markdown cells before the practice problems ("## Practice problems", the chapter's end)
+    must be the summary (a "Summary" heading or admonition)."""
     text = _markdown(nb)
+    for k, cell in enumerate(text):
+        if re.match(r"#+ Practice problems", cell.strip()):
+            text = text[:k]
+            break
     bad = []
     if not text or not any(title.startswith("Learning objectives")
                            for title, _ in _admonitions(text[0])):
@@ -82,7 +90,8 @@ def unfolded_code(nb) -> list[str]:
     bad = []
     for number, cell in enumerate(nb.cells):
         tags = set(cell.get("metadata", {}).get("tags", []))
-        if cell.cell_type == "code" and cell.source.strip() and not tags & (FOLDED | {METHOD}):
+        if cell.cell_type == "code" and cell.source.strip() and \
+                not tags & (FOLDED | {METHOD, PRACTICE}):
             first = cell.source.strip().splitlines()[0][:60]
             bad.append(f"cell {number} ({first!r}) is shown: tag it hide-input, or '{METHOD}' "
                        "if the code is what the chapter teaches")
@@ -122,7 +131,39 @@ def uncited(nb) -> list[str]:
                   sorted(cited - _keys())]
 
 
-RULES = [missing_objectives_or_summary, too_long, unfolded_code, mistakes_not_collapsed, uncited]
+def _practice_keys() -> set[str]:
+    from lib.grading import practice
+
+    return set(practice.keys())
+
+
+def practice_missing(nb, known=None) -> list[str]:
+    """The chapter ends with at least two practice problems on systems it has not solved: each
+    its statement (from the problem file), the student's check cell (tagged practice) and,
+    after it, its solution in a collapsed box ("Solution" admonition, class dropdown)."""
+    known = _practice_keys() if known is None else known
+    bad, checked, solutions = [], [], 0
+    for cell in nb.cells:
+        tags = set(cell.get("metadata", {}).get("tags", []))
+        if cell.cell_type == "code" and PRACTICE in tags:
+            for key in re.findall(r"""\bcheck\(\s*["']([a-z0-9_]+)["']""", cell.source):
+                if key not in known:
+                    bad.append(f"check({key!r}): no practice problem has that key")
+                checked.append(key)
+        elif cell.cell_type == "markdown" and checked:
+            solutions += sum(1 for title, classes in _admonitions(cell.source)
+                             if title.startswith("Solution") and "dropdown" in classes)
+    if len(set(checked)) < MIN_PRACTICE:
+        bad.append(f"{len(set(checked))} practice problem(s) checked in cells tagged "
+                   f"{PRACTICE!r}; at least {MIN_PRACTICE}")
+    if solutions < len(set(checked)):
+        bad.append(f"{solutions} collapsed 'Solution' box(es) after {len(set(checked))} "
+                   "practice problems: one each")
+    return bad
+
+
+RULES = [missing_objectives_or_summary, too_long, unfolded_code, mistakes_not_collapsed, uncited,
+         practice_missing]
 
 
 def test_both_exercises_have_their_chapters():
@@ -145,12 +186,19 @@ GOOD = [
         "As {cite:t}`goldstein2002` shows.\n\n:::{admonition} Common mistake: a sign\n"
         ":class: warning dropdown\nThe sign.\n:::\n"),
     nbformat.v4.new_markdown_cell("## Summary\n\n- it works"),
+    nbformat.v4.new_markdown_cell("## Practice problems\n\n### Problem 1"),
+    nbformat.v4.new_code_cell('answer_p1 = None\ncheck("p1", answer_p1)',
+                              metadata={"tags": [PRACTICE]}),
+    nbformat.v4.new_markdown_cell(":::{admonition} Solution\n:class: dropdown\nThe answer.\n:::"),
+    nbformat.v4.new_code_cell('check("p2", answer_p2)', metadata={"tags": [PRACTICE]}),
+    nbformat.v4.new_markdown_cell(":::{admonition} Solution\n:class: dropdown\nThe answer.\n:::"),
 ]
+KNOWN = {"p1", "p2"}
 
 PLANTED = {
     missing_objectives_or_summary: [
         lambda cells: cells.pop(0),
-        lambda cells: cells.pop(),
+        lambda cells: cells.pop(4),  # no summary before the practice problems
     ],
     too_long: [lambda cells: cells.append(nbformat.v4.new_markdown_cell("word " * 3001))],
     unfolded_code: [lambda cells: cells[1].metadata.update(tags=[])],
@@ -158,6 +206,13 @@ PLANTED = {
         lambda cells: setattr(cells[3], "source", cells[3].source.replace(" dropdown", "")),
         lambda cells: cells.insert(3, nbformat.v4.new_markdown_cell(cells[3].source)),
         lambda cells: cells.insert(3, nbformat.v4.new_markdown_cell("**Common mistake.** x")),
+    ],
+    practice_missing: [
+        lambda cells: cells.pop(8),  # one problem only
+        lambda cells: cells.pop(9),  # a problem without its solution
+        lambda cells: setattr(cells[6], "source", cells[6].source.replace("p1", "p9")),
+        lambda cells: setattr(cells[9], "source", cells[9].source.replace(":class: dropdown\n",
+                                                                          "")),
     ],
     uncited: [
         lambda cells: setattr(cells[3], "source", cells[3].source.replace("{cite:t}", "")),
@@ -176,16 +231,20 @@ def _notebook(change=None):
     return nb
 
 
+def _run(rule, nb):
+    return rule(nb, KNOWN) if rule is practice_missing else rule(nb)
+
+
 @pytest.mark.parametrize("rule", RULES, ids=lambda r: r.__name__)
 def test_a_good_chapter_keeps_every_rule(rule):
-    assert rule(_notebook()) == []
+    assert _run(rule, _notebook()) == []
 
 
 @pytest.mark.parametrize("rule,change", [(rule, change) for rule, changes in PLANTED.items()
                                          for change in changes],
                          ids=lambda x: getattr(x, "__name__", ""))
 def test_each_rule_finds_its_planted_fault(rule, change):
-    assert rule(_notebook(change)) != []
+    assert _run(rule, _notebook(change)) != []
 
 
 def test_words_leave_out_math_and_options():

@@ -12,6 +12,8 @@
   animation (``FuncAnimation`` → ``to_jshtml``)
 - :mod:`lib.book.explorers`         the explorers of both exercises (anywidget): the physics
   runs in the browser, in the static page as in JupyterLab
+- :mod:`lib.book.practice`          a chapter's practice problems: statement and solution (from
+  :mod:`lib.problems`' reference derivations)
 - :mod:`lib.book.show`              typeset sympy output and ✓ checks in a notebook
 - :mod:`lib.book.javascript`        the physics in JavaScript for the static page, printed from
   lib's sympy results (never typed by hand)

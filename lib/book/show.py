@@ -18,7 +18,7 @@ from IPython.display import Markdown, Math
 from sympy.physics.vector.printing import vlatex
 
 __all__ = ["LINE_GLYPHS", "Written", "equation", "fitted", "glyphs", "in_order", "latex",
-           "multiline", "proof", "table", "written"]
+           "multiline", "proof", "sides", "table", "written"]
 
 
 def latex(expr, **settings) -> str:
@@ -189,3 +189,44 @@ def proof(steps, *, keys=(), row_names=None, largest: int = 40) -> None:
             display(equation(step.lhs, step.rhs))
         display(Math(r"\text{left} - \text{right} = " + latex(step.residual)
                      + r"\quad\checkmark"))
+
+
+def sides(left, right, *, budget: int = LINE_GLYPHS) -> Math:
+    r"""Display ``left = right`` (each a list of terms, in the order given): on one line when it
+    fits the column (about ``budget`` glyphs), else the left side broken over aligned lines
+    and the right side after an aligned equals sign.
+
+    >>> x, y, F = sp.symbols("x y F")
+    >>> sides([x, y], [F]).data
+    'x + y = F'
+    >>> sides(sp.symbols("a_1:30"), [F]).data.count(r"\\")  # three lines of a's, then = F
+    4
+    """
+    left, right = list(left) or [sp.S.Zero], list(right) or [sp.S.Zero]
+    one_line = f"{_signed(left)} = {_signed(right)}"
+    if glyphs(one_line) <= budget:
+        return Math(one_line)
+    rows, row, width = [], [], 0
+    for tex in _signed(left, joined=False):
+        w = glyphs(tex) + 2
+        if row and width + w > budget:
+            rows.append(" ".join(row))
+            row, width = [], 0
+        row.append(tex)
+        width += w
+    rows.append(" ".join(row))
+    rest = fitted("", right, budget=budget).data
+    rest = rest.removeprefix(r"\begin{aligned}  ={} & ").removesuffix(r" \end{aligned}")
+    return Math(r"\begin{aligned} & " + r" \\ & ".join(rows) + r" \\ ={} & "
+                + rest + r" \end{aligned}")
+
+
+def _signed(terms, joined: bool = True):
+    """The terms' TeX with the signs between them, as :func:`multiline` writes them."""
+    out = []
+    for k, term in enumerate(terms):
+        tex = _tex(term)
+        if k > 0:
+            tex = "- " + tex[1:].lstrip() if tex.startswith("-") else "+ " + tex
+        out.append(tex)
+    return " ".join(out) if joined else out

@@ -1,0 +1,305 @@
+"""A chapter's practice problems on its page: the statement, the student's cells, the solution.
+
+Each problem is defined once, in its file under ``lib/problems/practice/`` (:mod:`lib.problems`).
+A chapter shows, per problem:
+
+- :func:`statement` — the title, the points and the statement, from the fingerprints' public
+  description (what the student's own checker reads), with the line that gives its symbols;
+- the student's answer cell and check cell (``check("<key>", answer_<key>)``, the homework's own
+  check: ✓/✗, the points, the hint that names a common mistake);
+- :func:`solution` — the solution in a collapsed box, typeset from the problem's **reference
+  derivation** (never in the graded homework, nor in the student edition, which has no
+  :mod:`lib.problems`);
+- :func:`reference_answer` — the same solution as an answer, so that the page checks that what
+  it shows passes the checker (``grade(key, reference_answer(key)).verdict == "correct"``).
+
+>>> from lib.grading.checks import grade
+>>> grade("slider_crank_closure", reference_answer("slider_crank_closure")).verdict
+'correct'
+>>> "\\\\sigma" in solution("slider_crank_closure").data
+True
+"""
+
+from __future__ import annotations
+
+import functools
+
+import sympy as sp
+from IPython.display import Markdown
+
+from lib.book import show
+from lib.grading import practice as student
+from lib.problems import lagrange, loader, newton_euler
+from lib.problems.spec import Bodies, Closed, Equivalence, Lagrangian
+from lib.symbols import t
+
+__all__ = ["reference_answer", "solution", "statement", "symbols_line"]
+
+
+def symbols_line(key: str) -> str:
+    """The line of code that gives a problem's symbols, in the order its statement declares
+    them: ``x, theta, M, m, l, g, F = symbols("cart_pendulum_lagrange")``."""
+    names = [entry["name"] for entry in student.problem(key)["symbols"]]
+    return f'{", ".join(names)} = symbols("{key}")'
+
+
+def statement(key: str) -> Markdown:
+    """The problem as the student reads it: title, points, statement, and where the answer
+    goes."""
+    entry = student.problem(key)
+    return Markdown(
+        f"**{entry['title']}** ({entry['max_points']:g} points)\n\n{entry['statement']}\n\n"
+        f"Your symbols: `{symbols_line(key)}` (from `lib.grading.practice`); your answer: "
+        f"`answer_{key}`, checked by `check(\"{key}\", answer_{key})`.")
+
+
+# =========================================================================== the solution
+def _accelerations(symbols) -> list:
+    return [q.diff(t, 2) for q in symbols.of("angles", "coordinates")]
+
+
+def _moves(term) -> bool:
+    """Whether a term has a rate or an acceleration of a coordinate (the motion's side)."""
+    return any(isinstance(d, sp.Derivative) for d in term.atoms(sp.Derivative))
+
+
+def _equation(residual, symbols) -> str:
+    """A residual as a person writes it: the motion's terms (accelerations first, collected)
+    on the left, the applied forces and gravity on the right, broken to fit the column."""
+    keys = _accelerations(symbols) + [q.diff(t) ** 2 for q in symbols.of("angles")]
+    terms = show.in_order(residual, [k for k in keys if residual.has(k)])
+    left = [term for term in terms if _moves(term)]
+    right = [-term for term in terms if not _moves(term)]
+    return show.sides(left, right).data
+
+
+def _display(tex: str) -> str:
+    return f"$$\n{tex}\n$$"
+
+
+#: A result longer than this many operations is not written out on the page: the solution
+#: shows what it is made of (the energies, the generalized forces) and the equation it solves.
+SHOWN_OPS = 400
+
+
+def _written(name: str, expr) -> str:
+    """``name = expr`` as the problem file writes it (not expanded), broken to fit."""
+    terms = list(expr.args) if isinstance(expr, sp.Add) else [expr]
+    return _display(show.fitted(name, terms).data)
+
+
+def generalized_forces(problem) -> dict:
+    """Q_q of the problem's loads for each coordinate q: a force f at the point p gives
+    f · ∂p/∂q, a torque τ on the angle α gives τ ∂α/∂q."""
+    from lib.problems.spec import Force, Torque
+
+    out = {}
+    for q in problem.symbols.of("angles", "coordinates"):
+        total = sp.S.Zero
+        for load in problem.system.loads:
+            if isinstance(load, Force):
+                total += sum(f * sp.diff(p, q) for f, p in zip(load.f, load.at, strict=True))
+            elif isinstance(load, Torque):
+                total += load.value * sp.diff(load.angle, q)
+        out[q] = total
+    return out
+
+
+def _lagrangian_solution(problem) -> list[str]:
+    s, system = problem.symbols, problem.system
+    bar = r"\bar L = T - V + \lambda c" if system.constraints else "L = T - V"
+    lines = [f"The energies, ${bar}$, and the Euler–Lagrange equations "
+             r"$\frac{\mathrm d}{\mathrm dt}\frac{\partial L}{\partial\dot q}"
+             r" - \frac{\partial L}{\partial q} = Q_q$:",
+             _written("T", system.T), _written("V", system.V)]
+    lines += [_display(show.equation("c", c).data + r" = 0") for c in system.constraints]
+    for q, Q in generalized_forces(problem).items():
+        lines.append(_display(show.equation(f"Q_{{{show.latex(q)}}}", Q).data))
+    residuals = lagrange.equations(system, s)
+    if all(sp.count_ops(r) <= SHOWN_OPS for r in residuals):
+        lines.append("Carried out:")
+        lines += [_display(_equation(r, s)) for r in residuals]
+    else:
+        lines.append(f"(Carried out, the equations have up to "
+                     f"{max(sp.count_ops(r) for r in residuals)} operations: the check cell "
+                     "takes them as sympy computes them from $L$.)")
+    return lines
+
+
+def _bodies_solution(problem) -> list[str]:
+    s, system = problem.symbols, problem.system
+    lines = ["The Newton–Euler equations of each body (force $x$, force $y$, moment about its "
+             "centre of mass), linear in the unknown forces:"]
+    equations = newton_euler.equations(system, s)
+    for body, rows in zip(system.bodies, _chunks(equations, 3), strict=False):
+        lines.append(f"*{body.name}:*")
+        lines += [_display(show.fitted("0", show.in_order(r, _accelerations(s)))
+                           .data) for r in rows if r != 0]
+    return lines
+
+
+def _chunks(items, n):
+    return [items[k:k + n] for k in range(0, len(items), n)]
+
+
+@functools.lru_cache(maxsize=32)
+def _solved(key: str) -> dict:
+    """The quantities a problem determines, as expressions: solved from its reference
+    equations (those the problem names with a formula, e.g. N = −2lλ, after solving for λ)."""
+    problem = loader.load(key)
+    system, s = problem.system, problem.symbols
+    if isinstance(system, Closed):
+        return dict(system.values)
+    if isinstance(system, Bodies):
+        equations = [e for e in newton_euler.equations(system, s) if sp.expand(e) != 0]
+        unknowns = newton_euler.unknowns_of(system, s)
+    else:
+        equations = lagrange.equations(system, s)
+        equations += [c.diff(t, 2) for c in system.constraints]
+        unknowns = [*s.of("unknowns"), *system.multipliers]
+        if isinstance(problem.determine, dict):
+            unknowns += _accelerations(s)
+    A, b = sp.linear_eq_to_matrix([sp.expand(e) for e in equations], unknowns)
+    solution = dict(zip(unknowns, A.LUsolve(b), strict=True))
+    determine = problem.determine
+    if isinstance(determine, dict):
+        return {name: _tidy(expr.subs(solution)) for name, expr in determine.items()}
+    by_name = {str(u): solution[u] for u in solution}
+    out = {}
+    for name in determine:
+        parts = [by_name[n] for n in (f"{name}x", f"{name}y") if n in by_name]
+        out[name] = tuple(_tidy(p) for p in parts) if parts else _tidy(by_name[name])
+    return out
+
+
+#: Expressions up to this many operations are simplified for the page; longer ones are shown
+#: as the equations give them (simplify's time grows too fast for the book build).
+SIMPLIFY_OPS = 300
+
+
+def _tidy(expr):
+    expr = sp.together(expr) if sp.count_ops(expr) <= SIMPLIFY_OPS else expr
+    return sp.simplify(expr) if sp.count_ops(expr) <= SIMPLIFY_OPS else expr
+
+
+def _quantities_lines(key: str) -> list[str]:
+    lines = []
+    for name, value in _solved(key).items():
+        size = sum(sp.count_ops(v) for v in (value if isinstance(value, tuple) else (value,)))
+        if size > SHOWN_OPS:
+            lines.append(f"(${name}$ written out has {size} operations; it follows from the "
+                         "equations above, which are linear in it.)")
+            continue
+        label = name.replace("_", "_{", 1) + "}" if "_" in name else name
+        if isinstance(value, tuple):
+            for axis, part in zip("xy", value, strict=False):
+                lines.append(_display(show.fitted(f"{label}_{{{axis}}}" if "_" not in name
+                                                  else f"{label[:-1]}{axis}}}",
+                                                  show.in_order(part, []) or [sp.S.Zero]).data))
+        else:
+            lines.append(_display(show.fitted(label, show.in_order(value, []) or [sp.S.Zero])
+                                  .data))
+    return lines
+
+
+def _solved_lines(key: str) -> list[str]:
+    """What the problem asks for, solved from the equations above, when sympy solves them
+    in a form short enough to read."""
+    try:
+        lines = _quantities_lines(key)
+    except ValueError:  # an over-determined system sympy cannot reduce symbolically
+        return []
+    return ["Solved for what the problem asks:", *lines] if lines else []
+
+
+def _equivalence_lines(problem) -> list[str]:
+    a, b = loader.load(problem.system.a), loader.load(problem.system.b)
+    J = _map_jacobian(problem)
+    return [f"With the map of *{b.title}* into *{a.title}* — "
+            + ", ".join(f"${show.latex(k)} = {show.latex(v)}$"
+                        for k, v in problem.system.map.items())
+            + r" — every coordinate of $b$ is a function of $a$'s, $q_b = q_b(q_a)$, with the "
+              r"Jacobian",
+            _display(show.equation("J", J).data),
+            r"The constraint holds identically along the map, so $J^{\mathsf T}\,\partial c/"
+            r"\partial q_b = 0$: the multiplier's force does no work on $a$'s coordinates, "
+            r"and the chain rule turns $b$'s Euler–Lagrange equations into $a$'s, "
+            r"$E_a = J^{\mathsf T} E_b$ (the combination $T = J^{\mathsf T}$, with a zero "
+            r"column for the constraint). Conversely $E_b(\lambda^*) = C\,E_a$ with "
+            r"$C = M_b J M_a^{-1}$, $\lambda^*$ the multiplier at $a$'s accelerations:",
+            _display(show.fitted(r"\lambda^*", show.in_order(_equivalence(problem.key)["lam"],
+                                                             []) or [sp.S.Zero]).data)]
+
+
+def _map_jacobian(problem):
+    a = loader.load(problem.system.a)
+    qa = sp.Matrix(a.symbols.of("angles", "coordinates"))
+    b = loader.load(problem.system.b)
+    qb = sp.Matrix([problem.system.map.get(q, q) for q in b.symbols.of("angles", "coordinates")])
+    return qb.jacobian(qa)
+
+
+@functools.lru_cache(maxsize=8)
+def _equivalence(key: str) -> dict:
+    """The reference answer of an equivalence problem: both formulations' equations, T = Jᵀ
+    and (λ*, C), derived symbolically from the two problems' references."""
+    problem = loader.load(key)
+    a, b = loader.load(problem.system.a), loader.load(problem.system.b)
+    Ea = sp.Matrix(lagrange.equations(a.system, a.symbols))
+    Eb = sp.Matrix(lagrange.equations(b.system, b.symbols))
+    J = _map_jacobian(problem)
+    qa = a.symbols.of("angles", "coordinates")
+    Ma = Ea.jacobian([q.diff(t, 2) for q in qa])
+    qb = b.symbols.of("angles", "coordinates")
+    Mb = Eb.jacobian([q.diff(t, 2) for q in qb])
+    mapping = {**problem.system.map}
+    moved = {}
+    for q, expr in mapping.items():
+        moved[q.diff(t, 2)] = expr.diff(t, 2)
+        moved[q.diff(t)] = expr.diff(t)
+        moved[q] = expr
+    lam = b.system.multipliers[0]
+    Eb_on_map = Eb.xreplace(moved).subs(moved)
+    C = sp.simplify(Mb.xreplace(moved).subs(moved) * J * Ma.inv())
+    # λ*: the value of λ that makes E_b on the map a combination of E_a (its one free row)
+    residual = Eb_on_map - C * Ea
+    lam_star = sp.simplify(sp.solve(residual[list(residual).index(next(
+        r for r in residual if r.has(lam)))], lam)[0])
+    T = J.T  # b's answer is its Euler–Lagrange equations, without the constraint
+    return {"a": list(Ea), "b": list(Eb), "b_implies_a": T,
+            "a_implies_b": {"lam": lam_star, "C": C}, "lam": lam_star}
+
+
+def solution(key: str) -> Markdown:
+    """The solution of a practice problem, typeset from its reference derivation: the energies
+    and equations it starts from, and the quantities it asks for."""
+    problem = loader.load(key)
+    system = problem.system
+    if isinstance(system, Equivalence):
+        lines = _equivalence_lines(problem)
+    elif isinstance(system, Closed):
+        lines = _quantities_lines(key)
+    elif isinstance(system, Bodies):
+        lines = [*_bodies_solution(problem), *_solved_lines(key)]
+    elif isinstance(system, Lagrangian) and problem.determine == "accelerations":
+        lines = _lagrangian_solution(problem)
+    else:
+        lines = [*_lagrangian_solution(problem), *_solved_lines(key)]
+    return Markdown("\n\n".join(lines))
+
+
+def reference_answer(key: str):
+    """The reference solution as an answer the checker reads (the page asserts that it is
+    judged correct, so a solution shown is a solution the checker accepts)."""
+    problem = loader.load(key)
+    system = problem.system
+    if isinstance(system, Equivalence):
+        found = _equivalence(key)
+        return {k: found[k] for k in ("a", "b", "b_implies_a", "a_implies_b")}
+    if isinstance(system, Lagrangian) and problem.determine == "accelerations":
+        return lagrange.equations(system, problem.symbols)
+    if isinstance(system, Lagrangian) and not isinstance(problem.determine, dict):
+        return lagrange.equations(system, problem.symbols)  # linear in the unknown torques
+    if isinstance(system, Bodies):  # linear in the pin forces, the reactions and torques
+        return [e for e in newton_euler.equations(system, problem.symbols) if e != 0]
+    return _solved(key)
