@@ -139,6 +139,20 @@ def test_references_page_lists_the_texts_and_chapters_link_to_it(built):
     assert cited == ["approach1", "fourbar_kinematics", "newton_euler"], cited
 
 
+def test_grading_page_shows_the_tested_recipe_for_a_new_problem_verbatim(built):
+    """The instructor's walkthrough on the page is the text tests/problems/test_example.py
+    runs (lib.problems.example, shown by the lib-text directive): every line of it."""
+    import html as entities
+
+    from lib.problems import example
+
+    html, _ = built
+    text = entities.unescape(re.sub(r"<[^>]+>", "", page(html, "book/assignments/grading")))
+    for constant in (example.PROBLEM_FILE, example.BUILD, example.CHECK_CELL, example.GRADE):
+        for line in constant.splitlines():
+            assert line.strip() in text, line
+
+
 def test_build_output_stays_out_of_the_sources(built):
     assert not (ROOT / "book" / "_build").exists()
 

@@ -16,9 +16,54 @@ chain need and that the browser test in ``tests/test_book.py`` checks:
   for them, and require.js resolves module names relative to the page, so every page asked
   for ``<page folder>/@jupyter-widgets/.../*.woff2`` (404). ``widgets-offline.js`` maps
   those module names to the served copy in ``_static/html-manager/dist/``, where the fonts are.
+
+It also adds one directive, ``lib-text``: a page shows a text constant of lib verbatim, as a
+code block (the "Grading a class" page shows the instructor's example problem file from
+:mod:`lib.problems.example`, the text the test of that recipe runs — one source for both):
+
+    ```{lib-text} lib.problems.example.PROBLEM_FILE
+    :language: python
+    ```
 """
 
+import importlib
+from typing import ClassVar
+
+from docutils import nodes
+from docutils.parsers.rst import Directive, directives
 from sphinx.application import Sphinx
+
+
+def constant_text(dotted: str) -> str:
+    """The text of a module-level string constant of lib, named ``lib.module.NAME``.
+
+    >>> constant_text("lib.problems.example.KEY")
+    'bead_on_turning_rod'
+    """
+    module, _, name = dotted.rpartition(".")
+    if not module.startswith("lib."):
+        raise ValueError(f"lib-text: {dotted!r} is not a constant of lib (lib.module.NAME)")
+    value = getattr(importlib.import_module(module), name, None)
+    if not isinstance(value, str):
+        raise ValueError(f"lib-text: {dotted} is not a string constant")
+    return value
+
+
+class LibText(Directive):
+    """``{lib-text} lib.module.NAME`` with an optional ``:language:``: the constant as a code
+    block."""
+
+    required_arguments = 1
+    option_spec: ClassVar[dict] = {"language": directives.unchanged}
+
+    def run(self):
+        try:
+            text = constant_text(self.arguments[0])
+        except (ValueError, ImportError) as error:
+            raise self.error(str(error)) from None
+        block = nodes.literal_block(text, text)
+        block["language"] = self.options.get("language", "text")
+        return [block]
 
 
 def _unique_scripts(app: Sphinx, pagename, templatename, context, doctree) -> None:
@@ -46,6 +91,7 @@ def _unique_scripts(app: Sphinx, pagename, templatename, context, doctree) -> No
 
 
 def setup(app: Sphinx) -> dict:
+    app.add_directive("lib-text", LibText)
     # after myst-nb has added the page's widget scripts (priority 500)
     app.connect("html-page-context", _unique_scripts, priority=900)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
