@@ -138,12 +138,22 @@ def source_files() -> tuple[str, ...]:
 
 
 def build(out: Path, *, timeout: float = 120.0, cell_timeout: float | None = None,
-          memory_mb: int = 2048, visibility: str = "visible", unsafe: bool = False) -> Path:
-    """Write the autograder zip ``out`` and return its path. Refuses (RuntimeError) when a
-    shipped file imports a module of ``lib`` that is not shipped."""
+          memory_mb: int = 2048, visibility: str = "visible", unsafe: bool = False,
+          parts: tuple | None = None) -> Path:
+    """Write the autograder zip ``out`` and return its path; ``parts`` are the assignment's
+    keys (homework parts and practice problems, :mod:`lib.grading.registry`; default the
+    homework's seven). Refuses (RuntimeError) when a shipped file imports a module of ``lib``
+    that is not shipped."""
+    from lib.grading import registry
+
     if visibility not in VISIBILITIES:
         raise ValueError(f"visibility must be one of {VISIBILITIES}, got {visibility!r}")
-    settings = {"timeout": float(timeout),
+    parts = tuple(parts or registry.HOMEWORK)
+    unknown = [key for key in parts if registry.entry(key) is None]
+    if unknown:
+        raise ValueError(f"parts: no part or problem {', '.join(map(repr, unknown))}; the keys "
+                         f"are {', '.join(registry.keys())}")
+    settings = {"parts": list(parts), "timeout": float(timeout),
                 "cell_timeout": float(min(cell_timeout or timeout, timeout)),
                 "memory_mb": int(memory_mb), "visibility": visibility,
                 "unsafe_no_isolation": bool(unsafe)}
@@ -207,16 +217,26 @@ def results_document(tests: list[dict], output: str, *, started: float | None = 
     return document
 
 
-def record_results(record: dict, *, notice: str | None = None, started: float | None = None,
-                   visibility: str | None = None) -> dict:
-    """A grading record of :mod:`lib.grade` as results.json: one test per part."""
-    from lib.homework import PARTS
+def _test_name(entry) -> str:
+    """"Part 1a" for a homework part, the title for a problem."""
+    return f"Part {entry.key}" if entry.kind == "homework" else entry.title
 
+
+def _entries(parts):
+    from lib.grading import registry
+
+    return [registry.entry(key) for key in (parts or registry.HOMEWORK)]
+
+
+def record_results(record: dict, *, notice: str | None = None, started: float | None = None,
+                   visibility: str | None = None, parts: tuple | None = None) -> dict:
+    """A grading record of :mod:`lib.grade` as results.json: one test per part of the
+    assignment (``parts``; default the homework's)."""
     tests = []
-    for part in PARTS:
-        graded = record["parts"][part.key]
-        tests.append({"name": f"Part {part.key}", "number": part.key,
-                      "score": float(graded["points"]), "max_score": float(part.points),
+    for entry in _entries(parts):
+        graded = record["parts"][entry.key]
+        tests.append({"name": _test_name(entry), "number": entry.key,
+                      "score": float(graded["points"]), "max_score": float(entry.points),
                       "output": _part_output(graded)})
     total, most = sum(t["score"] for t in tests), sum(t["max_score"] for t in tests)
     lines = [f"Total: {total:g} / {most:g} points."]
@@ -231,12 +251,11 @@ def record_results(record: dict, *, notice: str | None = None, started: float | 
 
 
 def zero_results(reason: str, *, started: float | None = None,
-                 visibility: str | None = None) -> dict:
+                 visibility: str | None = None, parts: tuple | None = None) -> dict:
     """Zero for every part, each saying why (nothing was graded)."""
-    from lib.homework import PARTS
-
-    tests = [{"name": f"Part {p.key}", "number": p.key, "score": 0.0,
-              "max_score": float(p.points), "output": f"not graded: {reason}"} for p in PARTS]
+    tests = [{"name": _test_name(e), "number": e.key, "score": 0.0,
+              "max_score": float(e.points), "output": f"not graded: {reason}"}
+             for e in _entries(parts)]
     return results_document(tests, f"Not graded: {reason}", started=started,
                             visibility=visibility)
 
@@ -310,13 +329,16 @@ def run(root: Path = DEFAULT_ROOT) -> int:
     settings = {**DEFAULT_SETTINGS, **json.loads((ROOT / "settings.json").read_text())} \
         if (ROOT / "settings.json").is_file() else dict(DEFAULT_SETTINGS)
     visibility, unsafe = settings["visibility"], settings["unsafe_no_isolation"]
+    parts = tuple(settings.get("parts") or ()) or None
     write_results(root, zero_results("grading did not finish (the autograder stopped before "
-                                     "it wrote its results)", visibility=visibility))
+                                     "it wrote its results)", visibility=visibility,
+                                     parts=parts))
     problem = isolation.unavailable()
     if problem and not unsafe:
         reason = NO_SANDBOX.format(problem=problem)
         print(f"cannot grade: {reason}", flush=True)
-        write_results(root, zero_results(reason, started=started, visibility=visibility))
+        write_results(root, zero_results(reason, started=started, visibility=visibility,
+                                         parts=parts))
         return 0
     if unsafe:
         print(UNSAFE_NOTICE, flush=True)
@@ -324,18 +346,20 @@ def run(root: Path = DEFAULT_ROOT) -> int:
         entry = find_submission(root / "submission", Path(private))
         if isinstance(entry, str):
             print(f"not graded: {entry}", flush=True)
-            write_results(root, zero_results(entry, started=started, visibility=visibility))
+            write_results(root, zero_results(entry, started=started, visibility=visibility,
+                                             parts=parts))
             return 0
         if entry.copy is None:
-            record = grade.failed_record(entry.student, entry.source, entry.reason)
+            record = grade.failed_record(entry.student, entry.source, entry.reason,
+                                         **({"keys": parts} if parts else {}))
         else:
             # returns once the sandbox's processes are gone and its cgroup is removed
             record = grade.grade_all(
                 [entry.copy], [entry.student], jobs=1, timeout=settings["timeout"],
                 cell_timeout=settings["cell_timeout"], memory_mb=settings["memory_mb"],
-                unsafe=unsafe)[0]
+                unsafe=unsafe, **({"parts": parts} if parts else {}))[0]
     document = record_results(record, notice=UNSAFE_NOTICE if unsafe else None,
-                              started=started, visibility=visibility)
+                              started=started, visibility=visibility, parts=parts)
     write_results(root, document)
     print(f"graded {_text(entry.source)}: {document['score']:g} points; errors: "
           f"{'; '.join(_text(e) for e in record['errors']) or 'none'}", flush=True)
@@ -357,6 +381,8 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--unsafe-no-isolation", action="store_true",
                         help="grade even where the sandbox cannot be made: a submission could "
                              "then write its own results (any score)")
+    parser.add_argument("--parts", help="the assignment's keys, comma-separated: homework parts "
+                        "and practice problems (default: the homework's 1a ... 2b)")
     parser.add_argument("--run", action="store_true",
                         help="(what run_autograder does) grade the submission under --root")
     parser.add_argument("--root", type=Path,
@@ -382,9 +408,13 @@ def main(argv: list[str] | None = None) -> int:
         value = getattr(args, name)
         if value is not None and not value > 0:
             parser.error(f"--{name.replace('_', '-')} must be greater than 0")
-    out = build(args.out, timeout=args.timeout, cell_timeout=args.cell_timeout,
-                memory_mb=args.memory, visibility=args.visibility,
-                unsafe=args.unsafe_no_isolation)
+    parts = tuple(k.strip() for k in args.parts.split(",") if k.strip()) if args.parts else None
+    try:
+        out = build(args.out, timeout=args.timeout, cell_timeout=args.cell_timeout,
+                    memory_mb=args.memory, visibility=args.visibility,
+                    unsafe=args.unsafe_no_isolation, parts=parts)
+    except ValueError as error:
+        parser.error(str(error))
     print(f"autograder written to {out} ({out.stat().st_size // 1024} kB)"
           + (f"; {UNSAFE_NOTICE}" if args.unsafe_no_isolation else ""))
     return 0

@@ -208,7 +208,8 @@ def test_the_settings_go_into_the_zip(tmp_path):
     with zipfile.ZipFile(built) as z:
         settings = json.loads(z.read("settings.json"))
     assert settings == {"timeout": 30.0, "cell_timeout": 30.0, "memory_mb": 900,
-                        "visibility": "after_due_date", "unsafe_no_isolation": True}
+                        "visibility": "after_due_date", "unsafe_no_isolation": True,
+                        "parts": [p.key for p in PARTS]}
 
 
 # ----------------------------------------------------------------------------- results.json
@@ -410,3 +411,21 @@ def test_without_the_sandbox_the_same_attack_succeeds(tmp_path):
     finally:
         for pid in _processes_mentioning(secret):
             os.kill(pid, 9)
+
+
+def test_an_assignment_of_practice_problems_is_graded_with_their_titles_and_points(tmp_path):
+    """--parts: the zip's results.json has one test per key of the assignment, a problem under
+    its title and its own points (from the registry, as lib.grade grades them)."""
+    from lib.grading import gradescope, registry
+
+    keys = ("1a", "cart_pendulum_lagrange")
+    zero = gradescope.zero_results("nothing", parts=keys)
+    assert [t["number"] for t in zero["tests"]] == list(keys)
+    assert zero["tests"][0]["name"] == "Part 1a"
+    assert zero["tests"][1]["name"] == registry.entry("cart_pendulum_lagrange").title
+    assert [t["max_score"] for t in zero["tests"]] == [10.0, 10.0]
+    out = gradescope.build(tmp_path / "a.zip", parts=keys)
+    with zipfile.ZipFile(out) as archive:
+        assert json.loads(archive.read("settings.json"))["parts"] == list(keys)
+    with pytest.raises(ValueError, match="no part or problem 'nope'"):
+        gradescope.build(tmp_path / "b.zip", parts=("nope",))
