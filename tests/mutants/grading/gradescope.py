@@ -12,7 +12,7 @@ MUTANTS = [
      '"score": float(sum(test["max_score"] for test in tests)),', "record or wrong"),
     ("the sandbox check skipped: graded (and failing) without saying why",
      "    if problem and not unsafe:", "    if False:", "without_the_sandbox_nothing"),
-    ("the submission run without the sandbox", "unsafe=unsafe)[0]", "unsafe=True)[0]",
+    ("the submission run without the sandbox", "unsafe=unsafe, **(", "unsafe=True, **(",
      "forge"),
     ("of several notebooks, the first graded", "    if len(notebooks) == 1:",
      "    if len(notebooks) >= 1:", "two-notebooks"),
