@@ -197,9 +197,18 @@ def _quantities_lines(key: str) -> list[str]:
                                                   else f"{label[:-1]}{axis}}}",
                                                   show.in_order(part, []) or [sp.S.Zero]).data))
         else:
-            lines.append(_display(show.fitted(label, show.in_order(value, []) or [sp.S.Zero])
-                                  .data))
+            lines.append(_display(show.fitted(_label(name),
+                                              show.in_order(value, []) or [sp.S.Zero]).data))
     return lines
+
+
+#: Quantities' names that are spelled out in code and written as a letter on the page.
+LETTERS = {"lam": r"\lambda^*"}
+
+
+def _label(name: str) -> str:
+    """A quantity's name as the page writes it: ``omega`` → ω, ``w_x`` → w_x, ``lam`` → λ*."""
+    return LETTERS.get(name) or sp.latex(sp.Symbol(name))
 
 
 def _solved_lines(key: str) -> list[str]:
@@ -277,8 +286,8 @@ def solution(key: str) -> Markdown:
     system = problem.system
     if isinstance(system, Equivalence):
         lines = _equivalence_lines(problem)
-    elif isinstance(system, Closed):
-        lines = _quantities_lines(key)
+    elif isinstance(system, Closed):  # the way there (the problem's hint), then the values
+        lines = [*([problem.hint] if problem.hint else []), *_quantities_lines(key)]
     elif isinstance(system, Bodies):
         lines = [*_bodies_solution(problem), *_solved_lines(key)]
     elif isinstance(system, Lagrangian) and problem.determine == "accelerations":

@@ -57,3 +57,10 @@ def test_a_wrong_solution_would_be_refused():
     answer = practice.reference_answer("cart_pendulum_lagrange")
     g = student.symbols("cart_pendulum_lagrange")[5]
     assert grade("cart_pendulum_lagrange", [e.subs(g, -g) for e in answer]).verdict == "wrong"
+
+
+def test_a_closed_value_is_written_as_its_letter_after_the_way_there():
+    text = practice.solution("cart_pendulum_frequency").data
+    assert r"\begin{aligned} \omega ={}" in text
+    assert text.startswith("Linearized")  # the problem's hint: how to get there
+    assert r"\lambda^*" in practice.solution("pendulum_multiplier").data
