@@ -128,14 +128,18 @@ def _lagrangian_solution(problem) -> list[str]:
 
 def _bodies_solution(problem) -> list[str]:
     s, system = problem.symbols, problem.system
-    lines = ["The Newton–Euler equations of each body (force $x$, force $y$, moment about its "
-             "centre of mass), linear in the unknown forces:"]
+    lines = ["The Newton–Euler equations of each body (force $x$, force $y$, moment about the "
+             "origin $O$: the book's wrenches), linear in the unknown forces:"]
     equations = newton_euler.equations(system, s)
     for body, rows in zip(system.bodies, _chunks(equations, 3), strict=False):
         lines.append(f"*{body.name}:*")
-        lines += [_display(show.fitted("0", show.in_order(r, _accelerations(s)))
-                           .data) for r in rows if r != 0]
+        lines += [_display(_equation(_trig_tidy(r), s)) for r in rows if r != 0]
     return lines
+
+
+def _trig_tidy(expr):
+    """sin² + cos² = 1 in a short residual (what a person would do before writing it)."""
+    return sp.trigsimp(expr) if sp.count_ops(expr) <= SIMPLIFY_OPS else expr
 
 
 def _chunks(items, n):
