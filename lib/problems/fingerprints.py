@@ -33,13 +33,13 @@ from __future__ import annotations
 import argparse
 import functools
 import json
-import math
 import sys
 import zlib
 from pathlib import Path
 
 import numpy as np
 
+from lib.grading.fingerprints import check_file, differences
 from lib.problems import lagrange, loader, reference
 from lib.problems.spec import Lagrangian, ProblemError
 
@@ -137,23 +137,6 @@ def write(path: Path = PATH, folders=(), seed: int = SEED) -> Path:
     return path
 
 
-def differences(on_disk, fresh, where="", rtol=1e-9) -> list[str]:
-    """Where two fingerprint structures differ (numbers to a relative ``rtol``)."""
-    if isinstance(fresh, dict):
-        if not isinstance(on_disk, dict) or on_disk.keys() != fresh.keys():
-            return [f"{where or 'top'}: keys differ"]
-        return [d for k in fresh for d in differences(on_disk[k], fresh[k], f"{where}/{k}", rtol)]
-    if isinstance(fresh, list):
-        if not isinstance(on_disk, list) or len(on_disk) != len(fresh):
-            return [f"{where}: lengths differ"]
-        return [d for i, (a, b) in enumerate(zip(on_disk, fresh, strict=True))
-                for d in differences(a, b, f"{where}[{i}]", rtol)]
-    if isinstance(fresh, float) and isinstance(on_disk, (int, float)):
-        ok = math.isclose(on_disk, fresh, rel_tol=rtol, abs_tol=1e-300)
-        return [] if ok else [f"{where}: {on_disk!r} != {fresh!r}"]
-    return [] if on_disk == fresh else [f"{where}: {on_disk!r} != {fresh!r}"]
-
-
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m lib.problems.fingerprints",
                                      description="Write the practice problems' fingerprints.")
@@ -169,18 +152,8 @@ def main(argv=None) -> int:
         print(f"error: {error}", file=sys.stderr)
         return 2
     if args.check:
-        try:
-            on_disk = json.loads(args.out.read_text(encoding="utf-8"))
-        except (OSError, ValueError) as error:
-            print(f"{args.out}: cannot read it ({error}); run python -m lib.problems.fingerprints")
-            return 1
-        found = differences(on_disk, fresh)
-        if found:
-            print(f"{args.out} differs from a fresh build ({len(found)} differences), e.g.:")
-            print("\n".join(found[:10]))
-            return 1
-        print(f"{args.out} is up to date")
-        return 0
+        return check_file(args.out, fresh, "python -m lib.problems.fingerprints"
+                          + "".join(f" --folder {f}" for f in args.folder))
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(_text(fresh), encoding="utf-8")
     print(f"wrote {args.out} ({len(fresh['problems'])} problems, "

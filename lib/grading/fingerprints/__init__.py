@@ -147,6 +147,24 @@ def differences(on_disk, fresh, where="", rtol=1e-9) -> list[str]:
     return [] if on_disk == fresh else [f"{where}: {on_disk!r} != {fresh!r}"]
 
 
+def check_file(path: Path, fresh, command: str) -> int:
+    """``--check``: 0 when the file at ``path`` holds ``fresh`` (numbers to 1e-9), else 1 with
+    the first differences and the command that rewrites it. Shared with
+    :mod:`lib.problems.fingerprints`."""
+    try:
+        on_disk = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, ValueError) as error:
+        print(f"{path}: cannot read it ({error}); run {command}")
+        return 1
+    found = differences(on_disk, fresh)
+    if found:
+        print(f"{path} differs from a fresh build ({len(found)} differences), e.g.:")
+        print("\n".join(found[:10]))
+        return 1
+    print(f"{path} is up to date")
+    return 0
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m lib.grading.fingerprints",
                                      description="Write the graded checks' fingerprints.")
@@ -155,18 +173,7 @@ def main(argv=None) -> int:
     parser.add_argument("--out", type=Path, default=PATH, help=f"the file (default {PATH})")
     args = parser.parse_args(argv)
     if args.check:
-        try:
-            on_disk = json.loads(args.out.read_text(encoding="utf-8"))
-        except (OSError, ValueError) as error:
-            print(f"{args.out}: cannot read it ({error}); run python -m lib.grading.fingerprints")
-            return 1
-        found = differences(on_disk, build())
-        if found:
-            print(f"{args.out} differs from a fresh build ({len(found)} differences), e.g.:")
-            print("\n".join(found[:10]))
-            return 1
-        print(f"{args.out} is up to date")
-        return 0
+        return check_file(args.out, build(), "python -m lib.grading.fingerprints")
     path = write(args.out)
     print(f"wrote {path} ({path.stat().st_size / 1000:.0f} kB)")
     return 0

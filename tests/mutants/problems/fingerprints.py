@@ -4,10 +4,8 @@ written."""
 MODULE = "lib/problems/fingerprints.py"
 TESTS = ["tests/problems/test_fingerprints.py"]
 MUTANTS = [
-    ("--check never fails", "        if found:\n            print(f\"{args.out} differs",
-     "        if False:\n            print(f\"{args.out} differs"),
-    ("numbers compared loosely", "ok = math.isclose(on_disk, fresh, rel_tol=rtol, abs_tol=1e-300)",
-     "ok = True"),
+    ("--check never fails", "        return check_file(args.out, fresh,",
+     "        return 0 and check_file(args.out, fresh,"),
     ("the problems' seeds changed", "return seed + zlib.crc32(key.encode())", "return seed"),
     ("the statement's formula shipped as code",
      '"hint": problem.hint,',
