@@ -202,6 +202,42 @@ def _quantities_lines(key: str) -> list[str]:
     return lines
 
 
+def _closed_label(name: str) -> str:
+    """A closed value's name as math: ``tau`` → τ, ``x_prime`` → x′, ``M`` → M."""
+    if name.endswith("_prime"):
+        return show.latex(sp.Symbol(name.removesuffix("_prime"))) + "'"
+    return show.latex(sp.Symbol(name))
+
+
+def _root(values):
+    """The square root the values share (a closure's √(b² − a² sin² θ)), if one: its base."""
+    bases = {p.base for v in values for p in sp.sympify(v).atoms(sp.Pow)
+             if isinstance(p.base, sp.Add) and p.exp.is_Rational and p.exp.q == 2}
+    return bases.pop() if len(bases) == 1 else None
+
+
+def _closed_lines(problem) -> list[str]:
+    """A Closed problem's values as its file writes them (its terms, not expanded), a shared
+    square root named r (a branch's σ² = 1); a term too wide for the column is multiplied out."""
+    values = problem.system.values
+    base, r = _root(values.values()), sp.Symbol("r", positive=True)
+    lines = []
+    for name, value in values.items():
+        if base is not None:
+            value = value.replace(lambda e: e.is_Pow and e.base == base and e.exp.is_Rational
+                                  and e.exp.q == 2, lambda e: r ** (2 * e.exp))
+            value = value.xreplace({base: r**2})
+        terms = list(sp.Add.make_args(value))
+        if any(show.glyphs(show.latex(term)) > show.LINE_GLYPHS - 8 for term in terms):
+            terms = list(sp.Add.make_args(sp.expand(value)))
+        for sign in (n for n, spec in problem.ranges.items() if spec == [-1, 1]):
+            terms = [term.subs(getattr(problem.symbols, sign) ** 2, 1) for term in terms]
+        lines.append(_display(show.fitted(_closed_label(name), terms).data))
+    if base is not None:
+        lines.append(_display(show.equation("r", sp.sqrt(base)).data))
+    return lines
+
+
 def _solved_lines(key: str) -> list[str]:
     """What the problem asks for, solved from the equations above, when sympy solves them
     in a form short enough to read."""
@@ -278,7 +314,7 @@ def solution(key: str) -> Markdown:
     if isinstance(system, Equivalence):
         lines = _equivalence_lines(problem)
     elif isinstance(system, Closed):
-        lines = _quantities_lines(key)
+        lines = _closed_lines(problem)
     elif isinstance(system, Bodies):
         lines = [*_bodies_solution(problem), *_solved_lines(key)]
     elif isinstance(system, Lagrangian) and problem.determine == "accelerations":
