@@ -10,7 +10,7 @@ import pytest
 import sympy as sp
 
 from lib.grading import checks, practice, registry
-from lib.problems import example
+from lib.problems import example, loader
 from tests.conftest import ROOT
 
 
@@ -24,7 +24,7 @@ def built(tmp_path_factory):
     done = subprocess.run([sys.executable, *command], cwd=ROOT, capture_output=True, text=True,
                           timeout=300)
     assert done.returncode == 0, done.stderr
-    assert "9 problems" in done.stdout
+    assert f"{len(loader.problems()) + 1} problems" in done.stdout  # the book's and the new one
     return out
 
 

@@ -6,8 +6,9 @@ from lib.problems import loader
 from lib.problems.spec import ProblemError
 
 
-def test_the_book_has_its_eight_problems():
-    assert len(loader.problems()) == 8
+def test_the_book_has_a_problem_per_file():
+    files = [f for f in loader.PRACTICE.glob("*.py") if not f.name.startswith("_")]
+    assert len(loader.problems()) == len(files) >= 15
 
 
 def test_an_instructor_folder_adds_problems_and_a_broken_file_is_named(tmp_path):

@@ -16,7 +16,7 @@ $\theta$ from the $+x$ axis, keyed to a flywheel of moment of inertia $J$ about 
 its end runs in the vertical slot of a yoke (mass $m_3$) that slides along the $x$ axis, so the
 yoke is at $x = a\cos\theta$. Gravity $g$ acts along $-y$, a force $P$ pushes the yoke along
 $-x$, and a given torque $\tau$ drives the crank. Find the equation of motion in $\theta$: the
-equation in $\ddot\theta$ (an `Eq`, or a residual $= 0$), or `{"theta_ddot": ...}`.""",
+equation in $\ddot\theta$ (an `Eq`, or a residual $= 0$), or `sp.Eq(theta.diff(t, 2), ...)`.""",
     symbols=s, points=8, ranges={"g": (5, 15)},
     system=Lagrangian(T=T_crank + m3 * (a * sp.sin(theta) * w)**2 / 2, V=V,
                       loads=(Torque(tau, angle=theta), Force(at=(a * sp.cos(theta), 0),

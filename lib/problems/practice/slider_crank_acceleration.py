@@ -18,7 +18,7 @@ PROBLEM = Problem(
     statement=r"""The slider–crank of the torque problem (uniform crank $m_1$, rod $m_2$,
 piston $m_3$; gravity $g$ along $-y$; $P$ pushes the piston along $-x$) is now driven by a
 *given* torque $\tau$. Write its Lagrangian in $\theta$ alone and find its equation of motion:
-the equation in $\ddot\theta$ (an `Eq`, or a residual $= 0$), or `{"theta_ddot": ...}`, on
+the equation in $\ddot\theta$ (an `Eq`, or a residual $= 0$), or `sp.Eq(theta.diff(t, 2), ...)`, on
 both branches $\sigma = \pm 1$.""",
     symbols=s, points=10,
     ranges={"a": (0.3, 0.9), "b": (1.2, 2.5), "sigma": [-1, 1], "g": (5, 15)},
