@@ -193,7 +193,9 @@ def left_at_old_paths(root: Path) -> list[str]:
 
 def readme_table_disagrees(root: Path) -> list[str]:
     """The README's module table ("Layout") names every module outside lib/grading/ (which
-    has its own list, in its __init__.py), and every path it names exists."""
+    has its own list, in its __init__.py), and every path it names exists. A folder of
+    problem files (each one problem, added without editing anything else, issue #15) is
+    one row, ``lib/problems/practice/<key>.py``: every file there must have its test."""
     rows = [line for line in (root / "README.md").read_text().splitlines()
             if line.startswith("| `lib/")]
     bad, listed = [], set()
@@ -201,14 +203,19 @@ def readme_table_disagrees(root: Path) -> list[str]:
         cells = [cell.strip() for cell in row.strip("|").split("|")]
         paths = [cells[0], *cells[-1].split(",")]
         for path in (part.strip().strip("`") for part in paths):
+            if "<key>" in path:
+                continue  # a folder's pattern, checked per file below
             if path.startswith(("lib/", "tests/")) and not (root / path).exists():
                 bad.append(f"README names {path}, which does not exist")
         listed.add(cells[0].strip("`"))
+    patterns = [p for p in listed if "<key>" in p]
     for path in modules(root).values():
         relative = str(path.relative_to(root))
         if path.name == "__init__.py" or relative.startswith("lib/grading/"):
             continue
-        if relative not in listed:
+        covered = [p for p in patterns if re.fullmatch(
+            re.escape(p).replace(re.escape("<key>"), r"[a-z0-9_]+"), relative)]
+        if relative not in listed and not covered:
             bad.append(f"README's module table does not list {relative}")
     return bad
 
