@@ -68,9 +68,38 @@ def _equation(residual, symbols) -> str:
     on the left, the applied forces and gravity on the right, broken to fit the column."""
     keys = _accelerations(symbols) + [q.diff(t) ** 2 for q in symbols.of("angles")]
     terms = show.in_order(residual, [k for k in keys if residual.has(k)])
-    left = [term for term in terms if _moves(term)]
-    right = [-term for term in terms if not _moves(term)]
+    left = _fitting([term for term in terms if _moves(term)])
+    right = _fitting([-term for term in terms if not _moves(term)])
+    if left is None or right is None:
+        return None
     return show.sides(left, right).data
+
+
+def _shown_equation(residual, symbols) -> str:
+    tex = _equation(residual, symbols)
+    return _display(tex) if tex is not None else _too_long("0", residual).replace(
+        "$0$ written out", "This equation written out")
+
+
+def _fitting(terms) -> list | None:
+    """The terms, each narrow enough for a line of the column: a term too wide is multiplied
+    out into its own terms; None when even those do not fit (then the page says so rather
+    than run off the column)."""
+    out = []
+    for term in terms:
+        if show.glyphs(show.latex(term)) <= show.LINE_GLYPHS - 8:
+            out.append(term)
+            continue
+        parts = list(sp.Add.make_args(sp.expand(term)))
+        if any(show.glyphs(show.latex(p)) > show.LINE_GLYPHS - 8 for p in parts):
+            return None
+        out += parts
+    return out
+
+
+def _too_long(name: str, expr) -> str:
+    return (f"(${name}$ written out has {sp.count_ops(expr)} operations, too long for a line "
+            "of this page; the check cell takes it as sympy computes it.)")
 
 
 def _display(tex: str) -> str:
@@ -84,8 +113,8 @@ SHOWN_OPS = 400
 
 def _written(name: str, expr) -> str:
     """``name = expr`` as the problem file writes it (not expanded), broken to fit."""
-    terms = list(expr.args) if isinstance(expr, sp.Add) else [expr]
-    return _display(show.fitted(name, terms).data)
+    terms = _fitting(list(expr.args) if isinstance(expr, sp.Add) else [expr])
+    return _too_long(name, expr) if terms is None else _display(show.fitted(name, terms).data)
 
 
 def generalized_forces(problem) -> dict:
@@ -118,7 +147,7 @@ def _lagrangian_solution(problem) -> list[str]:
     residuals = lagrange.equations(system, s)
     if all(sp.count_ops(r) <= SHOWN_OPS for r in residuals):
         lines.append("Carried out:")
-        lines += [_display(_equation(r, s)) for r in residuals]
+        lines += [_shown_equation(r, s) for r in residuals]
     else:
         lines.append(f"(Carried out, the equations have up to "
                      f"{max(sp.count_ops(r) for r in residuals)} operations: the check cell "
@@ -133,7 +162,7 @@ def _bodies_solution(problem) -> list[str]:
     equations = newton_euler.equations(system, s)
     for body, rows in zip(system.bodies, _chunks(equations, 3), strict=False):
         lines.append(f"*{body.name}:*")
-        lines += [_display(_equation(_trig_tidy(r), s)) for r in rows if r != 0]
+        lines += [_shown_equation(_trig_tidy(r), s) for r in rows if r != 0]
     return lines
 
 
@@ -195,14 +224,13 @@ def _quantities_lines(key: str) -> list[str]:
                          "equations above, which are linear in it.)")
             continue
         label = name.replace("_", "_{", 1) + "}" if "_" in name else name
-        if isinstance(value, tuple):
-            for axis, part in zip("xy", value, strict=False):
-                lines.append(_display(show.fitted(f"{label}_{{{axis}}}" if "_" not in name
-                                                  else f"{label[:-1]}{axis}}}",
-                                                  show.in_order(part, []) or [sp.S.Zero]).data))
-        else:
-            lines.append(_display(show.fitted(_label(name),
-                                              show.in_order(value, []) or [sp.S.Zero]).data))
+        rows = [(f"{label}_{{{axis}}}" if "_" not in name else f"{label[:-1]}{axis}}}", part)
+                for axis, part in zip("xy", value, strict=False)] \
+            if isinstance(value, tuple) else [(_label(name), value)]
+        for shown, part in rows:
+            terms = _fitting(show.in_order(part, []) or [sp.S.Zero])
+            lines.append(_too_long(shown, part) if terms is None
+                         else _display(show.fitted(shown, terms).data))
     return lines
 
 
@@ -241,7 +269,9 @@ def _closed_lines(problem) -> list[str]:
             terms = list(sp.Add.make_args(sp.expand(value)))
         for sign in (n for n, spec in problem.ranges.items() if spec == [-1, 1]):
             terms = [term.subs(getattr(problem.symbols, sign) ** 2, 1) for term in terms]
-        lines.append(_display(show.fitted(_label(name), terms).data))
+        fitting = _fitting(terms)
+        lines.append(_too_long(_label(name), value) if fitting is None
+                     else _display(show.fitted(_label(name), fitting).data))
     if base is not None:
         lines.append(_display(show.equation("r", sp.sqrt(base)).data))
     return lines
