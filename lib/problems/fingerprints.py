@@ -39,7 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lib.grading.fingerprints import check_file, differences
+from lib.grading.fingerprints import check_file, differences, rounded
 from lib.problems import lagrange, loader, reference
 from lib.problems.spec import Lagrangian, ProblemError
 
@@ -51,19 +51,6 @@ POINTS = 24  # random points per problem; 4 special ones per angle come on top
 IDENTITY_POINTS = 24
 TOLERANCE = {"relative": 1e-6, "mistake": 1e-4, "loose": 1e-3, "agreement": 0.8,
              "identity": 1e-8}
-DIGITS = 12
-
-
-def _rounded(value):
-    if isinstance(value, dict):
-        return {k: _rounded(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)) and value and isinstance(value[0], (str, dict)):
-        return [_rounded(v) for v in value]
-    if isinstance(value, (list, tuple, np.ndarray)):
-        return [float(f"{float(x):.{DIGITS}g}") for x in np.ravel(value)]
-    if isinstance(value, (float, np.floating)):
-        return float(f"{float(value):.{DIGITS}g}")
-    return value
 
 
 def _seed(seed: int, key: str) -> int:
@@ -118,7 +105,7 @@ def _build(folders: tuple, seed: int) -> dict:
         "format": 1, "seed": seed, "tolerance": TOLERANCE,
         "problems": {p.key: _entry(p, by_key, seed) for p in every},
     }
-    return _rounded(data)
+    return rounded(data)
 
 
 def build(folders=(), seed: int = SEED) -> dict:

@@ -77,12 +77,12 @@ TOLERANCE = {
 DIGITS = 12
 
 
-def _rounded(value):
+def rounded(value):
     """JSON-ready: arrays as lists of floats rounded to DIGITS significant digits."""
     if isinstance(value, dict):
-        return {k: _rounded(v) for k, v in value.items()}
+        return {k: rounded(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)) and value and isinstance(value[0], (str, dict)):
-        return [_rounded(v) for v in value]
+        return [rounded(v) for v in value]
     if isinstance(value, (list, tuple, np.ndarray)):
         return [float(f"{float(x):.{DIGITS}g}") for x in np.ravel(value)]
     if isinstance(value, (float, np.floating)):
@@ -115,7 +115,7 @@ def build(seed: int = SEED) -> dict:
                       "reference": {m: exercise2_reference(P2, m) for m in MODELS}},
         "parts": parts,
     }
-    return _rounded(data)
+    return rounded(data)
 
 
 def _text(data) -> str:
