@@ -24,6 +24,7 @@ exclude_patterns:
   - "*.egg-info"
   - "**.ipynb_checkpoints"
   - book/_static
+  - book/locale
 
 execute:
   # Every notebook runs in every build; cached results are reused only when the notebook's
@@ -98,5 +99,15 @@ sphinx:
     math_eqref_format: "({number})"
     nitpicky: true
     bibtex_reference_style: author_year
+    # The Chinese edition (lib/book/editions.py; `python3 -m lib.tasks book --language zh_CN`)
+    # is this book with Sphinx's gettext catalogs: one per page, book/locale/zh_CN/LC_MESSAGES/
+    # book/<page>.po, kept in step by `python3 -m lib.tasks translations`.
+    language: en
+    locale_dirs: ["book/locale/"]
+    gettext_compact: false
+    # no source locations: they change with every edit above a message and would churn the
+    # catalogs; each page has its own catalog anyway
+    gettext_location: false
+    gettext_uuid: false
     html_show_copyright: true
     suppress_warnings: []
