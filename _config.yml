@@ -70,6 +70,7 @@ sphinx:
     # `jupyter-book build .`
     - lib.book.hosting
     - lib.book.downloads  # pins the downloadable notebooks' set-up cell to this commit
+    - lib.book.editions  # the link on every page to the other edition (English / 中文)
   config:
     # pydata-sphinx-theme reads the initial light/dark mode from the page context; unset, the
     # browser console reports "Got invalid theme mode"

@@ -4,6 +4,8 @@ Run with any Python 3.11+ from the repository root; it needs only the standard l
 its first job is to create the environment everything else runs in::
 
     python3 -m lib.tasks book     # set up .venv/ and build the book into _build/html/
+    python3 -m lib.tasks book --language zh_CN   # the Chinese edition, _build/html-zh_CN/
+    python3 -m lib.tasks translations  # update the Chinese edition's catalogs (book/locale/)
     python3 -m lib.tasks test     # set up .venv/, lint, run tests/ and every notebook
     python3 -m lib.tasks lab      # set up .venv/ and open the notebooks in JupyterLab
     python3 -m lib.tasks bench    # set up .venv/ and print the benchmark table (bench/)
@@ -189,24 +191,44 @@ def book(args) -> int:
 
     ``--repository OWNER/NAME`` names the GitHub repository that the pages' repository and
     launch buttons point at (it sets BOOK_REPOSITORY for the build; lib.book.hosting).
+    ``--language zh_CN`` builds the Chinese edition into _build/html-zh_CN/ (lib.book.editions).
     """
-    environment = book_environment(args)  # before set-up: a wrong option fails at once
+    options, environment = book_environment(args)  # before set-up: a wrong option fails at once
     setup()
     vendor()
-    if forget_stale_outputs():
+    from lib.book import editions
+
+    chosen = editions.edition(options.language)
+    output = editions.output_folder(chosen.language)
+    if chosen.language == editions.DEFAULT:
+        command, build = BUILD_COMMAND, ROOT / "_build"
+    else:
+        work = editions.work_folder(chosen.language)
+        command = ["build", ".", "--config", str(editions.config_file(chosen.language)),
+                   "--path-output", str(work), *BUILD_COMMAND[2:]]
+        build = work / "_build"
+    if forget_stale_outputs(build):
         print("lib/ changed since the last build: every notebook runs again.", flush=True)
-    status = _run([_bin("jupyter-book"), *BUILD_COMMAND], env=environment)
+    status = _run([_bin("jupyter-book"), *command], env=environment)
+    if status == 0 and chosen.language != editions.DEFAULT:
+        import shutil
+
+        # Jupyter Book writes to <path-output>/_build/html; the edition's place is beside the
+        # English one, where the pages' edition links expect it
+        shutil.rmtree(output, ignore_errors=True)
+        shutil.copytree(build / "html", output)
     if status == 0:
-        print(f"\nThe book is at {ROOT / '_build' / 'html' / 'index.html'}")
+        print(f"\nThe book is at {output / 'index.html'}")
     return status
 
 
-def book_environment(args, environ=None) -> dict:
-    """The environment of the book's build: this one, with BOOK_REPOSITORY from
-    ``--repository OWNER/NAME`` when given (checked here, so a wrong one fails in a second,
-    not after the build's minutes)."""
+def book_environment(args, environ=None):
+    """The options of ``book`` and the environment of its build: this one, with
+    BOOK_REPOSITORY from ``--repository OWNER/NAME`` when given and BOOK_LANGUAGE the edition's
+    (both checked here, so a wrong one fails in a second, not after the build's minutes)."""
     import argparse
 
+    from lib.book.editions import EDITIONS, LANGUAGE_VARIABLE
     from lib.book.hosting import HostingError, checked_slug
 
     def repository(value: str) -> str:
@@ -218,11 +240,31 @@ def book_environment(args, environ=None) -> dict:
     parser = argparse.ArgumentParser(prog="python3 -m lib.tasks book")
     parser.add_argument("--repository", type=repository, metavar="OWNER/NAME",
                         help="the GitHub repository the repository and launch buttons point at")
+    parser.add_argument("--language", choices=list(EDITIONS), default="en",
+                        help="the edition: en (English, _build/html/) or zh_CN (Chinese, "
+                             "_build/html-zh_CN/)")
     options = parser.parse_args(args)
     environment = dict(os.environ if environ is None else environ)
     if options.repository:
         environment["BOOK_REPOSITORY"] = options.repository
-    return environment
+    # the notebooks' kernels inherit it: the checker's feedback in the edition's language
+    environment[LANGUAGE_VARIABLE] = options.language
+    return options, environment
+
+
+def translations(_args) -> int:
+    """Bring the Chinese edition's catalogs (book/locale/) in step with the pages: extract
+    every page's messages, then merge (new ones untranslated, changed ones fuzzy), and print
+    how much is translated (lib.book.translations)."""
+    setup()
+    from lib.book import translations as catalogs
+
+    status = catalogs.extract(_bin("jupyter-book"))
+    if status == 0:
+        status = catalogs.merge(_bin("sphinx-intl"))
+    if status == 0:
+        status = catalogs.main([])
+    return status
 
 
 def test(args) -> int:
@@ -275,6 +317,7 @@ COMMANDS = {
     "setup": lambda _args: setup() or 0,
     "vendor": lambda _args: print(vendor()) or 0,
     "book": book,
+    "translations": translations,
     "test": test,
     "lab": lab,
     "bench": bench,

@@ -20,8 +20,10 @@ untranslated message or a markup problem).
 
 >>> markup("Let $q = (x_1, y_1)$; see {eq}`eq-a1` and {doc}`the statement <statement>`.")
 ('$q = (x_1, y_1)$', '{doc}statement', '{eq}eq-a1')
->>> markup_problems("Gravity $g$ acts along $-y$.", "重力 $g$ 沿 $y$ 负方向。")
-['math $-y$ is missing from the translation', 'math $y$ is in the translation but not in the English']
+>>> for problem in markup_problems("Gravity $g$ acts along $-y$.", "重力 $g$ 沿 $y$ 负方向。"):
+...     print(problem)
+math $-y$ is missing from the translation
+math $y$ is in the translation but not in the English
 >>> needs_no_translation("$m_{1}$"), needs_no_translation("the mass $m_1$")
 (True, False)
 """

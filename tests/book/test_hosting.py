@@ -312,10 +312,12 @@ def test_the_cdn_loaders_of_a_machine_without_npm_are_a_complete_vendor_folder(
 
 # --- python3 -m lib.tasks book --repository ---------------------------------------------------
 def test_the_repository_option_sets_the_variable_for_the_build():
-    assert tasks.book_environment(["--repository", EXAMPLE], {"PATH": "/bin"}) == {
-        "PATH": "/bin", "BOOK_REPOSITORY": EXAMPLE}
-    assert tasks.book_environment([f"--repository={EXAMPLE}"], {})["BOOK_REPOSITORY"] == EXAMPLE
-    assert tasks.book_environment([], {"BOOK_REPOSITORY": "a/b"}) == {"BOOK_REPOSITORY": "a/b"}
+    assert tasks.book_environment(["--repository", EXAMPLE], {"PATH": "/bin"})[1] == {
+        "PATH": "/bin", "BOOK_REPOSITORY": EXAMPLE, "BOOK_LANGUAGE": "en"}
+    environment = tasks.book_environment([f"--repository={EXAMPLE}"], {})[1]
+    assert environment["BOOK_REPOSITORY"] == EXAMPLE
+    assert tasks.book_environment([], {"BOOK_REPOSITORY": "a/b"})[1] == {
+        "BOOK_REPOSITORY": "a/b", "BOOK_LANGUAGE": "en"}
 
 
 @pytest.mark.parametrize("args", [["--repository", "planar-multibody-book"],
