@@ -204,19 +204,12 @@ def book(args) -> int:
         command, build = BUILD_COMMAND, ROOT / "_build"
     else:
         work = editions.work_folder(chosen.language)
-        command = ["build", ".", "--config", str(editions.config_file(chosen.language)),
-                   "--path-output", str(work), *BUILD_COMMAND[2:]]
-        build = work / "_build"
+        command, build = editions.build_command(chosen.language, work), work / "_build"
     if forget_stale_outputs(build):
         print("lib/ changed since the last build: every notebook runs again.", flush=True)
     status = _run([_bin("jupyter-book"), *command], env=environment)
     if status == 0 and chosen.language != editions.DEFAULT:
-        import shutil
-
-        # Jupyter Book writes to <path-output>/_build/html; the edition's place is beside the
-        # English one, where the pages' edition links expect it
-        shutil.rmtree(output, ignore_errors=True)
-        shutil.copytree(build / "html", output)
+        editions.publish(work, output)
     if status == 0:
         print(f"\nThe book is at {output / 'index.html'}")
     return status
@@ -259,7 +252,9 @@ def translations(_args) -> int:
     setup()
     from lib.book import translations as catalogs
 
-    status = catalogs.extract(_bin("jupyter-book"))
+    # the messages are the English pages': their notebooks run in English
+    status = catalogs.extract(_bin("jupyter-book"), environment={**os.environ,
+                                                                 "BOOK_LANGUAGE": "en"})
     if status == 0:
         status = catalogs.merge(_bin("sphinx-intl"))
     if status == 0:

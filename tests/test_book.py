@@ -123,6 +123,18 @@ def test_each_notebook_page_offers_its_notebook_for_download(built):
         assert (html / "_sources" / "book" / f"{name}.ipynb").is_file()
 
 
+def test_every_page_links_to_the_same_page_of_the_chinese_edition(built):
+    from lib.book.editions import switch_link
+
+    html, _ = built
+    for path in sorted(html.rglob("*.html")):
+        name = path.relative_to(html).as_posix()
+        if name.startswith(("_static/", "_sources/")) or \
+                'http-equiv="Refresh"' in path.read_text()[:2000]:
+            continue
+        assert switch_link(name, "en") in path.read_text(), name
+
+
 def test_glossary_terms_are_linkable(built):
     html, _ = built
     text = page(html, "book/glossary")

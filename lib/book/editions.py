@@ -98,8 +98,9 @@ def work_folder(language: str, root: Path = ROOT) -> Path:
     return root / "_build" / f"edition-{edition(language).language}"
 
 
-def config_file(language: str, root: Path = ROOT) -> Path:
-    """The translated edition's ``_config.yml``: the book's, with its language and title."""
+def config_file(language: str, root: Path = ROOT, path: Path | None = None) -> Path:
+    """The translated edition's ``_config.yml``: the book's, with its language, title and the
+    theme's words; written to ``path`` (default: in the edition's work folder)."""
     import yaml
 
     chosen = edition(language)
@@ -111,12 +112,29 @@ def config_file(language: str, root: Path = ROOT) -> Path:
         config.setdefault("html", {})["extra_footer"] = chosen.footer
     if any(chosen.code_prompts):  # myst-nb's button of a folded cell
         sphinx["nb_code_prompt_show"], sphinx["nb_code_prompt_hide"] = chosen.code_prompts
-    path = work_folder(language, root) / "_config.yml"
+    path = path or work_folder(language, root) / "_config.yml"
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("# written by lib.book.editions.config_file from _config.yml: do not edit\n"
                     + yaml.safe_dump(config, allow_unicode=True, sort_keys=False),
                     encoding="utf-8")
     return path
+
+
+def build_command(language: str, work: Path, root: Path = ROOT) -> list[str]:
+    """jupyter-book's arguments for a translated edition: its config, its own output path
+    (warnings are errors, as for the English book)."""
+    return ["build", str(root), "--config", str(config_file(language, root, work / "_config.yml")),
+            "--path-output", str(work), "-W", "-n", "--keep-going"]
+
+
+def publish(work: Path, output: Path) -> Path:
+    """Put a translated edition's HTML (``work/_build/html``, where Jupyter Book writes it) at
+    its place beside the English one, where the pages' edition links expect it."""
+    import shutil
+
+    shutil.rmtree(output, ignore_errors=True)
+    shutil.copytree(work / "_build" / "html", output)
+    return output
 
 
 def language_of(environ: Mapping[str, str] | None = None) -> str:

@@ -197,13 +197,13 @@ def fill_markup_only(path: Path) -> int:
     return filled
 
 
-def extract(jupyter_book: Path, output: Path = GETTEXT_OUTPUT) -> int:
+def extract(jupyter_book: Path, output: Path = GETTEXT_OUTPUT, environment=None) -> int:
     """Extract every page's messages into ``output/_build/gettext/`` (one .pot per page);
     returns the build's exit status. The notebooks are executed (their cached outputs reused),
     since the text a cell displays is part of its page."""
     command = [str(jupyter_book), "build", str(ROOT), "--path-output", str(output),
                "--builder", "custom", "--custom-builder", "gettext", "-W", "-n", "--keep-going"]
-    return subprocess.run(command, cwd=ROOT).returncode
+    return subprocess.run(command, cwd=ROOT, env=environment).returncode
 
 
 def merge(sphinx_intl: Path, templates: Path = TEMPLATES, language: str = LANGUAGE,
