@@ -39,7 +39,8 @@ import nbformat
 from lib.book import hosting
 
 __all__ = ["CELL", "MARKER", "PACKAGE_SOURCE", "REPOSITORY_VARIABLE", "TAG", "cell_source",
-           "commit", "ensure_setup_cell", "is_setup_cell", "main", "on_build_finished",
+           "commit", "ensure_setup_cell", "is_setup_cell", "language_of", "main",
+           "on_build_finished",
            "package_of", "package_source", "pin_notebook", "pin_sources", "repository",
            "served_package", "setup", "setup_cell", "stale_notebooks"]
 
@@ -53,6 +54,7 @@ REPOSITORY_VARIABLE = hosting.REPOSITORY_VARIABLE
 TAG = "remove-cell"
 
 _UNPINNED = "BOOK_PACKAGE = None"
+_NO_LANGUAGE = "BOOK_LANGUAGE = None"
 #: How every version of the set-up cell begins, so that a newer one replaces an older one.
 MARKER = "# Set-up."
 #: The set-up cell, unpinned. Plain Python (not ``!pip``): the student edition's test and the
@@ -63,11 +65,15 @@ CELL = f"""\
 # from the book) it installs lib with pip from the book's repository, at the commit this page
 # was built from.
 import importlib.util
+import os
 import subprocess
 import sys
 from pathlib import Path
 
 {_UNPINNED}  # the book's build writes the source here (lib/book/downloads.py)
+{_NO_LANGUAGE}  # and the edition's language: a copy of the Chinese edition checks in Chinese
+if BOOK_LANGUAGE:
+    os.environ.setdefault("BOOK_LANGUAGE", BOOK_LANGUAGE)  # lib.grading.language reads it
 # a copy of lib/ up to two folders up (the student edition): the notebook's own imports use it
 beside = any((folder / "lib" / "__init__.py").is_file()
              for folder in [Path.cwd(), *Path.cwd().resolve().parents][:3])
@@ -85,6 +91,7 @@ if importlib.util.find_spec("lib") is None and not beside:
               "    git clone <the book's repository> book && pip install ./book")
 """
 _PINNED = re.compile(r'^BOOK_PACKAGE = (None|"[^"\\\n]*")(?=  #)', re.MULTILINE)
+_LANGUAGE = re.compile(r'^BOOK_LANGUAGE = (None|"[A-Za-z_]+")(?=  #)', re.MULTILINE)
 _COMMIT = re.compile(r"[0-9a-f]{40}")
 
 
@@ -94,15 +101,29 @@ def package_source(repository: str, commit: str) -> str:
     return PACKAGE_SOURCE.format(repository=repository, commit=commit)
 
 
-def cell_source(package: str | None = None) -> str:
+def cell_source(package: str | None = None, language: str | None = None) -> str:
     """The set-up cell's code, installing ``package`` (a pip source) where ``lib`` is missing;
-    unpinned (``None``) it says how to install ``lib`` by hand."""
-    if package is None:
-        return CELL
-    if re.search(r'["\\\n]', package):
-        raise ValueError(f"{package!r} cannot be written into the set-up cell: no quotes, "
-                         "backslashes or line breaks")
-    return CELL.replace(_UNPINNED, f'BOOK_PACKAGE = "{package}"', 1)
+    unpinned (``None``) it says how to install ``lib`` by hand. With a ``language`` (a
+    translated edition's, e.g. ``"zh_CN"``) it sets ``BOOK_LANGUAGE``, the checker's language,
+    unless the reader has set it."""
+    source = CELL
+    if package is not None:
+        if re.search(r'["\\\n]', package):
+            raise ValueError(f"{package!r} cannot be written into the set-up cell: no quotes, "
+                             "backslashes or line breaks")
+        source = source.replace(_UNPINNED, f'BOOK_PACKAGE = "{package}"', 1)
+    if language is not None:
+        if not re.fullmatch(r"[A-Za-z_]+", language):
+            raise ValueError(f"{language!r} is no language for the set-up cell: letters and "
+                             "'_' only, e.g. zh_CN")
+        source = source.replace(_NO_LANGUAGE, f'BOOK_LANGUAGE = "{language}"', 1)
+    return source
+
+
+def language_of(source: str) -> str | None:
+    """The language a set-up cell's code sets (``None``: none, the English edition's)."""
+    match = _LANGUAGE.search(source)
+    return None if match is None or match[1] == "None" else match[1][1:-1]
 
 
 def package_of(source: str) -> str | None:
@@ -110,7 +131,7 @@ def package_of(source: str) -> str | None:
     not this module's set-up cell, pinned or not (an old one, or one changed by hand)."""
     match = _PINNED.search(source)
     package = None if match is None or match[1] == "None" else match[1][1:-1]
-    if match is None or cell_source(package) != source:
+    if match is None or cell_source(package, language_of(source)) != source:
         raise ValueError("not the set-up cell of lib.book.downloads (an old one, or one changed "
                          "by hand): run `python -m lib.book.downloads`")
     return package
@@ -163,9 +184,10 @@ def stale_notebooks(paths) -> list[str]:
 
 
 # =========================================================================== the served copies
-def pin_notebook(path: Path, package: str | None) -> None:
-    """Write ``package`` into the set-up cell of the notebook file ``path`` (a copy the book
-    serves); a notebook without the current set-up cell is an error that names the fix."""
+def pin_notebook(path: Path, package: str | None, language: str | None = None) -> None:
+    """Write ``package`` (and a translated edition's ``language``) into the set-up cell of the
+    notebook file ``path`` (a copy the book serves); a notebook without the current set-up cell
+    is an error that names the fix."""
     notebook = nbformat.read(path, as_version=4)
     first = _first_code_cell(notebook)
     try:
@@ -176,16 +198,16 @@ def pin_notebook(path: Path, package: str | None) -> None:
         raise ValueError(f"{path}: a downloaded copy could not install lib: its first code "
                          f"cell is no set-up cell ({error}); run `python -m "
                          "lib.book.downloads` and build again") from None
-    first.source = cell_source(package)
+    first.source = cell_source(package, language)
     nbformat.write(notebook, path)
 
 
-def pin_sources(outdir, package: str | None) -> list[Path]:
+def pin_sources(outdir, package: str | None, language: str | None = None) -> list[Path]:
     """Pin every notebook the HTML book in ``outdir`` serves for download
     (``_sources/**/*.ipynb``, the chapters' folders included); the paths pinned."""
     paths = sorted((Path(outdir) / "_sources").rglob("*.ipynb"))
     for path in paths:
-        pin_notebook(path, package)
+        pin_notebook(path, package, language)
     return paths
 
 
@@ -222,7 +244,9 @@ def on_build_finished(app, exception) -> None:
     from sphinx.util import logging
 
     package = served_package(app.srcdir)
-    paths = pin_sources(app.outdir, package)
+    # a translated edition's copies check in its language (lib.book.editions)
+    language = app.config.language if app.config.language not in (None, "", "en") else None
+    paths = pin_sources(app.outdir, package, language)
     logging.getLogger(__name__).info(
         f"downloads: {len(paths)} notebooks install "
         f"{package or f'nothing (no repository or commit known: set {REPOSITORY_VARIABLE})'}")

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import importlib
 import importlib.util
+import os
 import subprocess
 import sys
 import tempfile
@@ -254,9 +255,10 @@ def test_no_remote_no_repository_and_no_git_no_commit(clone, tmp_path):
 
 
 # =========================================================================== the Sphinx hook
-def _app(outdir, srcdir, format="html"):
+def _app(outdir, srcdir, format="html", language="en"):
     return SimpleNamespace(outdir=str(outdir), srcdir=str(srcdir),
-                           builder=SimpleNamespace(format=format))
+                           builder=SimpleNamespace(format=format),
+                           config=SimpleNamespace(language=language))
 
 
 def test_the_build_pins_the_served_copies_to_the_clones_commit(clone, tmp_path):
@@ -265,6 +267,36 @@ def test_the_build_pins_the_served_copies_to_the_clones_commit(clone, tmp_path):
     downloads.on_build_finished(_app(tmp_path / "html", clone), None)
     expected = downloads.package_source("jdoe/planar-book", _git(clone, "rev-parse", "HEAD"))
     assert [downloads.package_of(_setup_of(p).source) for p in paths] == [expected] * 2
+
+
+def test_the_chinese_editions_copies_check_in_chinese(clone, tmp_path, monkeypatch, capsys):
+    _git(clone, "remote", "add", "origin", "git@github.com:jdoe/planar-book.git")
+    paths = _served(tmp_path / "html-zh_CN")
+    downloads.on_build_finished(_app(tmp_path / "html-zh_CN", clone, language="zh_CN"), None)
+    expected = downloads.package_source("jdoe/planar-book", _git(clone, "rev-parse", "HEAD"))
+    for path in paths:
+        source = _setup_of(path).source
+        assert downloads.package_of(source) == expected
+        assert downloads.language_of(source) == "zh_CN"
+    # run, the cell sets the checker's language (lib importable here: nothing installed)
+    monkeypatch.setenv("BOOK_LANGUAGE", "unset")  # so that monkeypatch restores it afterwards
+    monkeypatch.delenv("BOOK_LANGUAGE")
+    _run_cell(source, monkeypatch, capsys, True)
+    assert os.environ["BOOK_LANGUAGE"] == "zh_CN"
+    # a reader's own choice is kept
+    monkeypatch.setenv("BOOK_LANGUAGE", "en")
+    _run_cell(source, monkeypatch, capsys, True)
+    assert os.environ["BOOK_LANGUAGE"] == "en"
+
+
+def test_an_english_copy_sets_no_language(monkeypatch, capsys):
+    assert downloads.language_of(downloads.cell_source("git+https://x/y@1")) is None
+    monkeypatch.setenv("BOOK_LANGUAGE", "unset")
+    monkeypatch.delenv("BOOK_LANGUAGE")
+    _run_cell(downloads.CELL, monkeypatch, capsys, True)
+    assert "BOOK_LANGUAGE" not in os.environ
+    with pytest.raises(ValueError, match="no language for the set-up cell"):
+        downloads.cell_source(None, 'zh"; import os')
 
 
 def test_a_failed_build_or_another_builder_pins_nothing(clone, tmp_path):
