@@ -124,7 +124,7 @@ def test_a_changed_english_paragraph_makes_its_translation_fuzzy(tmp_path):
     write_catalog(locale / "zh_CN" / "LC_MESSAGES" / "page.po", [
         ("The rod is rigid, so particle 2 sits at a fixed distance $h$.",
          "杆是刚性的，因此质点 2 位于固定距离 $h$ 处。", False),
-        ("Unchanged.", "不变。", False)])
+        ("Unchanged.", "不变。", False), ("A paragraph since removed.", "已删除的段落。", False)])
     templates = tmp_path / "gettext"
     template = Catalog()
     template.add("The rod is rigid, so particle 2 sits at the fixed distance $h$.")
@@ -139,7 +139,8 @@ def test_a_changed_english_paragraph_makes_its_translation_fuzzy(tmp_path):
     assert (counted.translated, counted.fuzzy, counted.untranslated) == (1, 1, 0)
     assert any("fuzzy" in line and "The rod is rigid" in line
                for line in translations.problems(path))
-    assert "#~" not in path.read_text()  # the vanished English is not kept as an obsolete entry
+    # the removed paragraph is not kept as an obsolete entry (git keeps the history)
+    assert "已删除的段落" not in path.read_text()
 
 
 # --- the committed catalogs -----------------------------------------------------------------------
