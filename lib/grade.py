@@ -49,6 +49,7 @@ from pathlib import Path
 
 from lib.grading import registry, report, roster
 from lib.grading.judge import DEFAULT_SECONDS as JUDGE_SECONDS
+from lib.grading.language import _
 
 ROOT = Path(__file__).resolve().parent.parent
 #: The homework's parts: the assignment unless ``--parts`` lists others.
@@ -155,7 +156,8 @@ def _record(student, path, parts, errors, elapsed) -> dict:
 
 def failed_record(student, path, reason, keys: tuple = PART_KEYS) -> dict:
     """The record of a notebook the grader itself could not finish: zero, with the reason."""
-    parts = {key: _zero(key, "missing", f"not graded: {reason}") for key in keys}
+    feedback = _("not graded: {reason}").format(reason=reason)
+    parts = {key: _zero(key, "missing", feedback) for key in keys}
     return _record(student, path, parts, [reason], 0.0)
 
 
@@ -331,7 +333,7 @@ def grade_all(paths: list[Path], ids: list[str], *, jobs: int, timeout: float,
     os.environ[cgroups.RUN_VARIABLE] = run
     try:
         threads = [threading.Thread(target=slot, daemon=True)
-                   for _ in range(min(jobs, len(paths)))]
+                   for _slot in range(min(jobs, len(paths)))]
         for thread in threads:
             thread.start()
         for thread in threads:

@@ -31,6 +31,7 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from lib.grading.feedback import Wrong, describe
+from lib.grading.language import N_, Messages, _
 from lib.symbols import DERIVATIVE_SUFFIX, ex1, fourbar
 
 __all__ = ["EX1", "EX2", "EXPECTED", "MAX_ENTRIES", "MAX_SIZE", "PINS", "Exercise", "Plain",
@@ -142,7 +143,9 @@ class Exercise:
     def spelled(self, key: str) -> str:
         """How the book writes a symbol: ``f_1x (lib.symbols.ex1.f1x)``."""
         sympy_name, code = self.book_name[key]
-        return f"{sympy_name} ({self.source.format(code=code)})"
+        # a practice problem's source is a message (N_): "in symbols({key})"
+        where = _(self.source).format(code=code, key=repr(self.title))
+        return f"{sympy_name} ({where})"
 
 
 @dataclass(frozen=True)
@@ -176,48 +179,55 @@ def labelled(exercise, keys) -> str:
 
 
 # =========================================================================== answer → residuals
-EXPECTED = {
-    "1a": "a list of three equations (sp.Eq, or expressions meaning \"= 0\"), a 3×1 Matrix, "
-          "or one Eq between matrices",
-    "1b": "a list of the four Cartesian equations (sp.Eq or expressions; the constraint may "
-          "be a fifth), a column Matrix, or Eq between matrices",
-    "1c": "a list of three equations (sp.Eq or expressions), a 3×1 Matrix, or one Eq between "
-          "matrices",
-    "2a": "one equation (sp.Eq or an expression meaning \"= 0\") that contains τ",
-    "2b": "a dict {\"tau\": τ, \"F_O\": (Fx, Fy), \"F_A\": ..., \"F_B\": ..., \"F_C\": ...} or "
-          "the list of the nine Newton–Euler equations",
-}
+#: What each part's answer should be, for the feedback (translated when read).
+EXPECTED = Messages({
+    "1a": N_("a list of three equations (sp.Eq, or expressions meaning \"= 0\"), a 3×1 "
+             "Matrix, or one Eq between matrices"),
+    "1b": N_("a list of the four Cartesian equations (sp.Eq or expressions; the constraint may "
+             "be a fifth), a column Matrix, or Eq between matrices"),
+    "1c": N_("a list of three equations (sp.Eq or expressions), a 3×1 Matrix, or one Eq "
+             "between matrices"),
+    "2a": N_("one equation (sp.Eq or an expression meaning \"= 0\") that contains τ"),
+    "2b": N_("a dict {\"tau\": τ, \"F_O\": (Fx, Fy), \"F_A\": ..., \"F_B\": ..., \"F_C\": ...} "
+             "or the list of the nine Newton–Euler equations"),
+})
 
 
 def residuals(answer, name: str, expected: str, depth: int = 0) -> list[sp.Expr]:
     """The residuals (left − right) of an answer made of equations: a flat list of sympy
     expressions. Malformed answers raise Wrong with what was expected and what came."""
     if depth > 6:  # [Eq(Matrix, Matrix), ...] is four levels deep
-        raise Wrong(f"{name} is nested too deeply; expected {expected}.")
+        raise Wrong(_("{name} is nested too deeply; expected {expected}.").format(
+            name=name, expected=expected))
     if answer is None:
-        raise Wrong(f"{name} is None — nothing was assigned yet; expected {expected}.")
+        raise Wrong(_("{name} is None — nothing was assigned yet; expected {expected}.").format(
+            name=name, expected=expected))
     if depth == 0 and _as_number(answer) is not None:
-        raise Wrong(f"{name} is the number {answer!r}; expected {expected}.")
+        raise Wrong(_("{name} is the number {number}; expected {expected}.").format(
+            name=name, number=repr(answer), expected=expected))
     if isinstance(answer, (str, bytes)):
         text = answer if isinstance(answer, str) else answer.decode("utf-8", "replace")
-        raise Wrong(f"{name} is a Python string ({text[:30]!r}): write sympy expressions "
-                    "(not text in quotes), e.g. [sp.Eq(lhs, rhs), ...] with the symbols of "
-                    "lib.symbols.")
+        raise Wrong(_("{name} is a Python string ({text}): write sympy expressions (not text "
+                      "in quotes), e.g. [sp.Eq(lhs, rhs), ...] with the symbols of "
+                      "lib.symbols.").format(name=name, text=repr(text[:30])))
     if isinstance(answer, (bool, np.bool_, sp.logic.boolalg.BooleanAtom)):
-        raise Wrong(f"{name} contains {answer}: sympy decided an equation at once — its two "
-                    "sides are numbers or identical. Check that both sides contain the "
-                    "symbols they should.")
+        raise Wrong(_("{name} contains {value}: sympy decided an equation at once — its two "
+                      "sides are numbers or identical. Check that both sides contain the "
+                      "symbols they should.").format(name=name, value=answer))
     if isinstance(answer, Mapping):
-        raise Wrong(f"{name} is {describe(answer)}; expected {expected}.")
+        raise Wrong(_("{name} is {what}; expected {expected}.").format(
+            name=name, what=describe(answer), expected=expected))
     if isinstance(answer, sp.Equality):
         return residuals(_difference(answer, name), name, expected, depth + 1)
     if isinstance(answer, sp.core.relational.Relational):
-        raise Wrong(f"{name} contains the relation {str(answer)[:60]}: only equations (sp.Eq) "
-                    "or expressions meaning \"= 0\" are equations of motion.")
+        raise Wrong(_("{name} contains the relation {relation}: only equations (sp.Eq) or "
+                      "expressions meaning \"= 0\" are equations of motion.").format(
+                          name=name, relation=str(answer)[:60]))
     if isinstance(answer, sp.MatrixBase):
         if min(answer.shape) > 1:
-            raise Wrong(f"{name} is {describe(answer)}; a column of equations has one "
-                        f"column (expected {expected}).")
+            raise Wrong(_("{name} is {what}; a column of equations has one column (expected "
+                          "{expected}).").format(name=name, what=describe(answer),
+                                                 expected=expected))
         return residuals(list(answer), name, expected, depth + 1)
     if isinstance(answer, sp.Expr):
         return [answer]
@@ -227,15 +237,17 @@ def residuals(answer, name: str, expected: str, depth: int = 0) -> list[sp.Expr]
     if isinstance(answer, (list, tuple, sp.Tuple, np.ndarray)):
         items = list(np.ravel(answer)) if isinstance(answer, np.ndarray) else list(answer)
         if len(items) > MAX_ENTRIES:
-            raise Wrong(f"{name} has {len(items)} entries: too many; expected {expected}.")
+            raise Wrong(_("{name} has {count} entries: too many; expected {expected}.").format(
+                name=name, count=len(items), expected=expected))
         out = []
         for item in items:
             out.extend(residuals(item, name, expected, depth + 1))
         if len(out) > MAX_ENTRIES:
-            raise Wrong(f"{name} has {len(out)} equations: too many; expected {expected}.")
+            raise Wrong(_("{name} has {count} equations: too many; expected {expected}.")
+                        .format(name=name, count=len(out), expected=expected))
         return out
-    raise Wrong(f"{name} contains {describe(answer)}, which is not an equation; expected "
-                f"{expected}.")
+    raise Wrong(_("{name} contains {what}, which is not an equation; expected {expected}.")
+                .format(name=name, what=describe(answer), expected=expected))
 
 
 def _difference(eq: sp.Equality, name: str):
@@ -243,13 +255,15 @@ def _difference(eq: sp.Equality, name: str):
     if isinstance(lhs, sp.MatrixBase) or isinstance(rhs, sp.MatrixBase):
         if not (isinstance(lhs, sp.MatrixBase) and isinstance(rhs, sp.MatrixBase)) or \
                 lhs.shape != rhs.shape:
-            raise Wrong(f"{name} has an Eq between a {_shape(lhs)} and a {_shape(rhs)}: both "
-                        "sides of a matrix equation must have the same shape.")
+            raise Wrong(_("{name} has an Eq between a {left} and a {right}: both sides of a "
+                          "matrix equation must have the same shape.").format(
+                              name=name, left=_shape(lhs), right=_shape(rhs)))
     return lhs - rhs
 
 
 def _shape(value) -> str:
-    return f"{value.rows}×{value.cols} matrix" if isinstance(value, sp.MatrixBase) else "scalar"
+    return _("{rows}×{cols} matrix").format(rows=value.rows, cols=value.cols) \
+        if isinstance(value, sp.MatrixBase) else _("scalar")
 
 
 def _as_number(value):
@@ -272,7 +286,8 @@ def scalar(value, name: str) -> sp.Expr:
     number = _as_number(value)
     if number is not None:
         return number
-    raise Wrong(f"{name} is {describe(value)}; expected a sympy expression or a number.")
+    raise Wrong(_("{name} is {what}; expected a sympy expression or a number.").format(
+        name=name, what=describe(value)))
 
 
 def matrix_of(value, shape, name: str) -> list[list[sp.Expr]]:
@@ -283,11 +298,15 @@ def matrix_of(value, shape, name: str) -> list[list[sp.Expr]]:
     elif isinstance(value, (list, tuple)) and all(isinstance(r, (list, tuple)) for r in value):
         rows = [list(r) for r in value]
     else:
-        raise Wrong(f"{name} is {describe(value)}; expected a {shape[0]}×{shape[1]} Matrix.")
+        raise Wrong(_("{name} is {what}; expected a {rows}×{cols} Matrix.").format(
+            name=name, what=describe(value), rows=shape[0], cols=shape[1]))
     got = (len(rows), len(rows[0]) if rows else 0)
     if got != shape or any(len(r) != shape[1] for r in rows):
-        raise Wrong(f"{name} is {got[0]}×{got[1]}; expected {shape[0]}×{shape[1]}.")
-    return [[scalar(x, f"an entry of {name}") for x in r] for r in rows]
+        raise Wrong(_("{name} is {rows}×{cols}; expected {expected_rows}×{expected_cols}.")
+                    .format(name=name, rows=got[0], cols=got[1], expected_rows=shape[0],
+                            expected_cols=shape[1]))
+    entry = _("an entry of {name}").format(name=name)
+    return [[scalar(x, entry) for x in r] for r in rows]
 
 
 # =========================================================================== sympy → placeholders
@@ -316,8 +335,9 @@ def in_placeholders(exprs, exercise: Exercise, name: str) -> Plain:
     placeholders (matched by name). Anything else — a symbol, a function, a derivative of the
     wrong kind — is listed in a Wrong."""
     if _size(exprs, MAX_SIZE) > MAX_SIZE:
-        raise Wrong(f"{name} has more than {MAX_SIZE:,} terms and factors: too large to check. "
-                    "Simplify it (e.g. sp.simplify or sp.expand on each equation).")
+        raise Wrong(_("{name} has more than {size} terms and factors: too large to check. "
+                      "Simplify it (e.g. sp.simplify or sp.expand on each equation).").format(
+                          name=name, size=f"{MAX_SIZE:,}"))
     exprs = [e.doit() if _needs_doit(e) else e for e in exprs]
     problems, replacements = [], {}
     for e in exprs:
@@ -341,14 +361,22 @@ def in_placeholders(exprs, exercise: Exercise, name: str) -> Plain:
         else:
             problems.append(_unknown_symbol(s, exercise))
     if problems:
-        if any(p.startswith("the function") for p in problems):  # t is in its arguments
-            problems = [p for p in problems if not p.startswith("t on its own")]
+        if any(isinstance(p, _UnknownFunction) for p in problems):  # t is in its arguments
+            problems = [p for p in problems if p != _time_alone()]
         unique = list(dict.fromkeys(problems))
-        raise Wrong(f"{name} uses what this exercise does not have: " + "; ".join(unique[:6])
-                    + ".")
+        raise Wrong(_("{name} uses what this exercise does not have: {problems}.").format(
+            name=name, problems="; ".join(unique[:6])))
     exprs = [e.xreplace(renames) for e in exprs]
     used = {exercise.key_of[s] for e in exprs for s in e.free_symbols}
     return Plain(exprs, used)
+
+
+class _UnknownFunction(str):
+    """What is said about a function the exercise does not have (t is then in its arguments)."""
+
+
+def _time_alone() -> str:
+    return _("t on its own (time enters only through the coordinates)")
 
 
 def _needs_doit(e) -> bool:
@@ -366,20 +394,22 @@ def _derivative(d, exercise, problems):
     order = len(d.variables)
     if not (isinstance(f, AppliedUndef) and len(f.args) == 1 and _is_time(f.args[0])
             and all(_is_time(v) for v in d.variables)):
-        problems.append(f"the derivative {str(d)[:50]} (only time derivatives of the "
-                        "coordinates are allowed)")
+        problems.append(_("the derivative {derivative} (only time derivatives of the "
+                          "coordinates are allowed)").format(derivative=str(d)[:50]))
         return None
     name = f.func.__name__
     if exercise.function(name) is None:
-        problems.append(f"the function {name}(t){_did_you_mean(name, exercise)}")
+        problems.append(_UnknownFunction(_("the function {function}{hint}").format(
+            function=f"{name}(t)", hint=_did_you_mean(name, exercise))))
         return None
     placeholder = exercise.placeholder(name, order)
     if placeholder is None:
         key, top = exercise.function(name)
         label = _GREEK.get(key, key)
-        what = ("differentiated: it enters without derivatives" if top == 0
-                else f"differentiated {order} times: equations of motion are of second order")
-        problems.append(f"{label} {what}")
+        problems.append(_("{symbol} differentiated: it enters without derivatives").format(
+            symbol=label) if top == 0 else _("{symbol} differentiated {order} times: equations "
+                                             "of motion are of second order").format(
+            symbol=label, order=order))
     return placeholder
 
 
@@ -388,8 +418,10 @@ def _function(f, exercise, problems):
     known = exercise.function(name) is not None
     if known and len(f.args) == 1 and _is_time(f.args[0]):
         return exercise.placeholder(name, 0)
-    problems.append(f"the function {str(f)[:40]}{_did_you_mean(name, exercise)}" if not known
-                    else f"{name} of {f.args} (coordinates are functions of t only)")
+    problems.append(_UnknownFunction(_("the function {function}{hint}").format(
+        function=str(f)[:40], hint=_did_you_mean(name, exercise))) if not known
+        else _("{name} of {arguments} (coordinates are functions of t only)").format(
+            name=name, arguments=f.args))
     return None
 
 
@@ -397,12 +429,14 @@ def _unknown_symbol(s, exercise) -> str:
     """What to say about a symbol the exercise does not have: a plain symbol with a coordinate's
     name (or λ's) gets the name of the function of time to use instead."""
     if _is_time(s):
-        return "t on its own (time enters only through the coordinates)"
+        return _time_alone()
     namespace = exercise.title
     if exercise.function(s.name) is not None:
         key = exercise.function(s.name)[0]
-        return f"the plain symbol {s.name} (use {namespace}.{key}, a function of time)"
-    return f"the symbol {s.name}{_did_you_mean(s.name, exercise)}"
+        return _("the plain symbol {symbol} (use {function}, a function of time)").format(
+            symbol=s.name, function=f"{namespace}.{key}")
+    return _("the symbol {symbol}{hint}").format(symbol=s.name,
+                                                 hint=_did_you_mean(s.name, exercise))
 
 
 def _did_you_mean(name: str, exercise) -> str:
@@ -411,11 +445,12 @@ def _did_you_mean(name: str, exercise) -> str:
     for other in exercise.others:
         if (len(name) > 1 or name.isupper()) and (other.parameter(name) or other.function(name)):
             key = other.parameter(name) or other.function(name)[0]
-            return f" (a symbol of exercise {1 if other is EX1 else 2}, {other.spelled(key)})"
+            return _(" (a symbol of exercise {exercise}, {symbol})").format(
+                exercise=1 if other is EX1 else 2, symbol=other.spelled(key))
     keys = {**exercise.parameters, **{k: v[0] for k, v in exercise.functions.items()}}
     folded = {spelling.casefold(): key for spelling, key in keys.items()}
     key = folded.get(spelling_of(name).casefold())
     if key is None:
         close = difflib.get_close_matches(spelling_of(name), list(keys), n=1, cutoff=0.75)
         key = keys[close[0]] if close else None
-    return f" — did you mean {exercise.spelled(key)}?" if key else ""
+    return _(" — did you mean {symbol}?").format(symbol=exercise.spelled(key)) if key else ""

@@ -43,6 +43,7 @@ from lib.grading import practice, registry
 from lib.grading.equations import grade_2a, grade_motion
 from lib.grading.feedback import Result, Undecided, Wrong, text_of
 from lib.grading.forces import grade_2b
+from lib.grading.language import _
 from lib.grading.proofs import grade_1d, grade_1e
 from lib.grading.timelimit import TimeLimit, time_limit
 
@@ -139,9 +140,10 @@ def grade(part: str, answer, fingerprints: dict | None = None) -> Result:
     if known is None:
         label = part[:40] if isinstance(part, str) else type(part).__name__
         others = practice.keys(problems)
-        return Result(label, "wrong", 0, 0,
-                      f"There is no part {label!r}; the parts are {', '.join(PARTS)}"
-                      + (f", and the practice problems {', '.join(others)}." if others else "."))
+        text = _("There is no part {part}; the parts are {parts}, and the practice problems "
+                 "{problems}.") if others else _("There is no part {part}; the parts are {parts}.")
+        return Result(label, "wrong", 0, 0, text.format(part=repr(label), parts=", ".join(PARTS),
+                                                        problems=", ".join(others)))
     max_points = known.points
     try:
         with time_limit(TIME_LIMIT):
@@ -154,9 +156,9 @@ def grade(part: str, answer, fingerprints: dict | None = None) -> Result:
             return judge(part, answer, fp)
     except TimeLimit:
         return Result(part, "undecided", 0, max_points,
-                      f"The check ran out of time ({TIME_LIMIT:g} s) on this answer; a human "
-                      "will look at it. (Very long expressions are slow to check: simplify "
-                      "them.)")
+                      _("The check ran out of time ({seconds} s) on this answer; a human will "
+                        "look at it. (Very long expressions are slow to check: simplify "
+                        "them.)").format(seconds=f"{TIME_LIMIT:g}"))
     except Wrong as wrong:
         return Result(part, "wrong", 0, max_points, wrong.message, wrong.mistakes)
     except Undecided as undecided:
@@ -164,7 +166,8 @@ def grade(part: str, answer, fingerprints: dict | None = None) -> Result:
     except (OSError, ValueError, KeyError, TypeError) as error:
         if fingerprints is None and not _fingerprints_readable():
             return Result(part, "undecided", 0, max_points,
-                          f"The check data (fingerprints) cannot be read: {error}.")
+                          _("The check data (fingerprints) cannot be read: {error}.").format(
+                              error=error))
         return _internal_error(part, max_points, error)
     except Exception as error:  # the check must not crash, whatever the answer does
         return _internal_error(part, max_points, error)
@@ -172,8 +175,9 @@ def grade(part: str, answer, fingerprints: dict | None = None) -> Result:
 
 def _internal_error(part, max_points, error) -> Result:
     return Result(part, "undecided", 0, max_points,
-                  "The checker could not judge this answer (internal error: "
-                  f"{type(error).__name__}: {text_of(error)[:200]}); a human will look at it.")
+                  _("The checker could not judge this answer (internal error: {kind}: "
+                    "{error}); a human will look at it.").format(
+                      kind=type(error).__name__, error=text_of(error)[:200]))
 
 
 def _fingerprints_readable() -> bool:
@@ -191,7 +195,8 @@ def check(part: str, answer) -> None:
     In a graded run (``LIB_GRADING_QUIET`` set in the kernel's environment by the grader) it
     only prints a line: the grader judges the answers itself, outside the notebook."""
     if os.environ.get(QUIET_VARIABLE):
-        print(f"check({part!r}): not run here; the grader checks the answers after the notebook")
+        print(_("check({part}): not run here; the grader checks the answers after the "
+                "notebook").format(part=repr(part)))
         return
     try:
         print(textwrap.fill(grade(part, answer).line(), width=WIDTH, subsequent_indent="  ",
@@ -200,7 +205,8 @@ def check(part: str, answer) -> None:
         if isinstance(error, KeyboardInterrupt):
             raise
         label = part if isinstance(part, str) else "?"
-        print(f"? {label} — the check failed ({type(error).__name__}); ask your instructor.")
+        print(_("? {part} — the check failed ({kind}); ask your instructor.").format(
+            part=label, kind=type(error).__name__))
 
 
 #: The homework's judges, by the name a part file gives (``Problem.judge``): each takes the

@@ -52,6 +52,8 @@ STUDENT_FILES = (
     "lib/grading/practice.py",
     "lib/grading/problem_kinds.py",
     "lib/grading/registry.py",
+    "lib/grading/language.py",  # the feedback's language, and its Chinese catalog (babel reads it)
+    "lib/grading/locale/zh_CN/LC_MESSAGES/feedback.po",
     "book/assignments/fingerprints.json",
     "book/assignments/practice.json",
     "book/assignments/homework.ipynb",
@@ -101,7 +103,7 @@ packages = ["lib", "lib.grading"]
 
 def _requirements() -> str:
     """The book's own pins for what the student edition needs."""
-    wanted = ("sympy", "numpy", "ipython", "ipykernel", "jupyterlab")
+    wanted = ("sympy", "numpy", "ipython", "ipykernel", "jupyterlab", "babel")
     pins = [line.strip() for line in (ROOT / "requirements.txt").read_text().splitlines()
             if line.split("==")[0].strip().lower() in wanted]
     return "\n".join([*pins, "-e ."]) + "\n"

@@ -47,13 +47,13 @@ from lib.grading.evaluation import (
     solve,
 )
 from lib.grading.feedback import Result, Undecided, Wrong, state_text
+from lib.grading.language import _
 
 __all__ = ["grade_2a", "grade_motion", "model_note_wrong", "q2_ddot"]
 
 
 # =========================================================================== exercise 1
 _Q_DDOT = ("x1_ddot", "y1_ddot", "theta_ddot", "x2_ddot", "y2_ddot")
-_COUNT_WORDS = {3: "three", 4: "four"}
 
 
 @dataclass
@@ -79,20 +79,21 @@ def _motion(part: str, answer, fp, name=None) -> _Motion:
     unknowns = [k for k in (*_Q_DDOT, "lam") if k in plain.used]
     linear = linear_system(compile_answer(plain, EX1), points, unknowns, n)
     if linear.nonlinear:
-        raise Wrong(f"{name} is not linear in {labelled(EX1, linear.nonlinear)}: equations of "
-                    "motion are linear in the accelerations (and in λ). Look for a product "
-                    "or a power of them.")
+        raise Wrong(_("{name} is not linear in {unknowns}: equations of motion are linear in "
+                      "the accelerations (and in λ). Look for a product or a power of them.")
+                    .format(name=name, unknowns=labelled(EX1, linear.nonlinear)))
     A, b, unknowns, notes = _with_kinematics(linear.A, linear.b, unknowns, points, part)
     solution = solve(A, b)
     if solution.zero_rows:
         rows = ", ".join(map(str, solution.zero_rows))
-        raise Wrong(f"Equation {rows} of {name} contains no acceleration and is not zero at "
-                    "the test states: it is not an equation of motion.")
-    check_rank(solution, unknowns, points, EX1, name, "the accelerations")
+        raise Wrong(_("Equation {rows} of {name} contains no acceleration and is not zero at "
+                      "the test states: it is not an equation of motion.").format(
+                          rows=rows, name=name))
+    check_rank(solution, unknowns, points, EX1, name, _("the accelerations"))
     if not solution.consistent.all():
-        raise Wrong(f"{name} is inconsistent: no accelerations satisfy all of its equations "
-                    f"at {int((~solution.consistent).sum())} of {n} test points (one of them "
-                    "contradicts the others).")
+        raise Wrong(_("{name} is inconsistent: no accelerations satisfy all of its equations at "
+                      "{count} of {total} test points (one of them contradicts the others).")
+                    .format(name=name, count=int((~solution.consistent).sum()), total=n))
     values = dict(zip(unknowns, solution.u.T, strict=True))
     lam = values.pop("lam", None)
     return _Motion(_five(values, points), lam, notes, plain)
@@ -101,26 +102,31 @@ def _motion(part: str, answer, fp, name=None) -> _Motion:
 def _check_count(part, count, name):
     need = 4 if part == "1b" else 3
     if count < need:
-        what = "the four Cartesian equations (one per coordinate x1, y1, x2, y2)" \
-            if part == "1b" else f"{_COUNT_WORDS[need]} equations, one per coordinate x1, y1, θ"
-        raise Wrong(f"{name} has {count} equation{'s' * (count != 1)}; expected {what}.")
+        what = _("the four Cartesian equations (one per coordinate x1, y1, x2, y2)") \
+            if part == "1b" else _("three equations, one per coordinate x1, y1, θ")
+        text = _("{name} has {count} equation; expected {what}.") if count == 1 else \
+            _("{name} has {count} equations; expected {what}.")
+        raise Wrong(text.format(name=name, count=count, what=what))
 
 
 def _check_variables(part, used, name):
     if part in ("1a", "1c") and "lam" in used:
-        why = "Approach 1's coordinates satisfy the constraint by construction" if part == "1a" \
-            else "the rod's force is internal to the body and cancels"
-        raise Wrong(f"{name} contains λ, but there is no multiplier here: {why}.")
+        why = _("Approach 1's coordinates satisfy the constraint by construction") \
+            if part == "1a" else _("the rod's force is internal to the body and cancels")
+        raise Wrong(_("{name} contains λ, but there is no multiplier here: {why}.").format(
+            name=name, why=why))
     if not used & set(_Q_DDOT):
-        raise Wrong(f"{name} contains no acceleration (no second time derivative such as "
-                    "ex1.x1.diff(t, 2)): equations of motion determine the accelerations.")
+        raise Wrong(_("{name} contains no acceleration (no second time derivative such as "
+                      "ex1.x1.diff(t, 2)): equations of motion determine the accelerations.")
+                    .format(name=name))
     need = ("x1_ddot", "y1_ddot") if part == "1b" else ("x1_ddot", "y1_ddot", "theta_ddot")
     missing = [k for k in need if k not in used]
     if part == "1b" and "theta_ddot" not in used and not {"x2_ddot", "y2_ddot"} <= used:
         missing += [k for k in ("x2_ddot", "y2_ddot") if k not in used]
     if missing:
-        raise Wrong(f"{name} does not contain {labelled(EX1, missing)}: the equations must "
-                    "determine every coordinate's acceleration.")
+        raise Wrong(_("{name} does not contain {unknowns}: the equations must determine "
+                      "every coordinate's acceleration.").format(
+                          name=name, unknowns=labelled(EX1, missing)))
 
 
 def _with_kinematics(A, b, unknowns, P, part):
@@ -145,7 +151,8 @@ def _with_kinematics(A, b, unknowns, P, part):
         if "y2_ddot" in cartesian:
             rows.append({"y2_ddot": 1.0, "y1_ddot": -1.0, "theta_ddot": -h * c})
             rhs.append(-h * s * w**2)
-        notes.append("(q̈2 by the second derivative of q2 = q1 + h (cos θ, sin θ) was added.)")
+        notes.append(_("(q̈2 by the second derivative of q2 = q1 + h (cos θ, sin θ) was "
+                       "added.)"))
     elif cartesian and part == "1b":
         keys = list(unknowns)
         for k in ("x1_ddot", "y1_ddot", "x2_ddot", "y2_ddot"):
@@ -155,8 +162,8 @@ def _with_kinematics(A, b, unknowns, P, part):
         vx, vy = P["x1_dot"] - P["x2_dot"], P["y1_dot"] - P["y2_dot"]
         rows.append({"x1_ddot": dx, "y1_ddot": dy, "x2_ddot": -dx, "y2_ddot": -dy})
         rhs.append(-(vx**2 + vy**2))
-        notes.append("(The rod's constraint at acceleration level, c̈ = 0, was added as the "
-                     "fifth equation.)")
+        notes.append(_("(The rod's constraint at acceleration level, c̈ = 0, was added as the "
+                       "fifth equation.)"))
     else:
         return A, b, unknowns, []
     n = A.shape[0]
@@ -202,30 +209,37 @@ def _lambda_convention(lam, fp) -> str:
     if not usable.any():
         return ""
     ratio = lam[usable] / reference[usable]
-    for factor, per_length, text in _CONVENTIONS:
+    for factor, per_length, text in _conventions():
         target = factor * (h[usable] if per_length else 1.0)
         if np.allclose(ratio, target, rtol=1e-6, atol=0):
-            return text
-    return ("Your λ is a state-dependent multiple of the book's (another constraint function): "
-            "fine, the accelerations decide.")
+            return text.format(book=_book())
+    return _("Your λ is a state-dependent multiple of the book's (another constraint function): "
+             "fine, the accelerations decide.")
 
 
-_BOOK = ("the book has L̄ = T − V + λc with c = |q1 − q2|² − h², whose force on particle 1 is "
-         "2λ(q1 − q2)")
-_CONVENTIONS = (
-    (1.0, False, f"λ has the book's convention ({_BOOK})."),
-    (-1.0, False, f"λ has the opposite sign to the book's, L̄ = T − V − λc ({_BOOK}): accepted."),
-    (2.0, False, "λ is twice the book's: your constraint is ½(|q1 − q2|² − h²), i.e. the rod "
-                 f"force λ(q1 − q2) ({_BOOK}): accepted."),
-    (-2.0, False, "λ is −2 times the book's: the constraint ½(|q1 − q2|² − h²) with the "
-                  f"opposite sign ({_BOOK}): accepted."),
-    (0.5, False, f"λ is half the book's: the constraint 2(|q1 − q2|² − h²) ({_BOOK}): accepted."),
-    (-0.5, False, f"λ is −½ times the book's ({_BOOK}): accepted."),
-    (2.0, True, f"λ is 2h times the book's: your constraint is |q1 − q2| − h ({_BOOK}): "
-                "accepted."),
-    (-2.0, True, "λ is −2h times the book's: the constraint |q1 − q2| − h with the opposite "
-                 f"sign ({_BOOK}): accepted."),
-)
+def _book() -> str:
+    return _("the book has L̄ = T − V + λc with c = |q1 − q2|² − h², whose force on particle 1 "
+             "is 2λ(q1 − q2)")
+
+
+def _conventions():
+    """(factor, per length h, the feedback's template with the {book}'s convention)."""
+    return (
+        (1.0, False, _("λ has the book's convention ({book}).")),
+        (-1.0, False, _("λ has the opposite sign to the book's, L̄ = T − V − λc ({book}): "
+                        "accepted.")),
+        (2.0, False, _("λ is twice the book's: your constraint is ½(|q1 − q2|² − h²), i.e. the "
+                       "rod force λ(q1 − q2) ({book}): accepted.")),
+        (-2.0, False, _("λ is −2 times the book's: the constraint ½(|q1 − q2|² − h²) with the "
+                        "opposite sign ({book}): accepted.")),
+        (0.5, False, _("λ is half the book's: the constraint 2(|q1 − q2|² − h²) ({book}): "
+                       "accepted.")),
+        (-0.5, False, _("λ is −½ times the book's ({book}): accepted.")),
+        (2.0, True, _("λ is 2h times the book's: your constraint is |q1 − q2| − h ({book}): "
+                      "accepted.")),
+        (-2.0, True, _("λ is −2h times the book's: the constraint |q1 − q2| − h with the "
+                       "opposite sign ({book}): accepted.")),
+    )
 
 
 def grade_motion(part: str, answer, fp) -> Result:
@@ -241,25 +255,27 @@ def grade_motion(part: str, answer, fp) -> Result:
         ("x1_ddot", "y1_ddot", "theta_ddot")
     labels = labelled(EX1, [k for k in own if k in motion.values])
     max_points = homework.part(part).points
-    if all(state == "right" for state, _ in comparison.values()):
-        feedback = [f"Correct: your equations give the right {labels} at all {n} test points."]
+    if all(state == "right" for state, _count in comparison.values()):
+        feedback = [_("Correct: your equations give the right {unknowns} at all {total} test "
+                      "points.").format(unknowns=labels, total=n)]
         if part == "1b" and motion.lam is not None:
             feedback.append(_lambda_convention(motion.lam, fp))
         elif part == "1b":
-            feedback.append("(λ is eliminated in your answer.)")
+            feedback.append(_("(λ is eliminated in your answer.)"))
         return Result(part, "correct", max_points, max_points, " ".join(feedback + motion.notes))
-    if any(state == "close" for state, _ in comparison.values()) and \
-            not any(state == "wrong" for state, _ in comparison.values()):
+    if any(state == "close" for state, _count in comparison.values()) and \
+            not any(state == "wrong" for state, _count in comparison.values()):
         raise Undecided(_close_message(comparison, EX1, n))
     raise Wrong(*_wrong_motion(part, motion, comparison, fp, n))
 
 
 def _close_message(comparison, exercise, n) -> str:
-    close = [k for k, (state, _) in comparison.items() if state == "close"]
+    close = [k for k, (state, _count) in comparison.items() if state == "close"]
     worst = max(count for state, count in comparison.values() if state == "close")
-    return (f"Your {labelled(exercise, close)} agree with the reference at most test points or "
-            f"nearly (off at {worst} of {n}): a branch of a square root or an arctangent, or "
-            "rounded numbers? A human will look at it.")
+    return _("Your {unknowns} agree with the reference at most test points or nearly (off at "
+             "{count} of {total}): a branch of a square root or an arctangent, or rounded "
+             "numbers? A human will look at it.").format(
+                 unknowns=labelled(exercise, close), count=worst, total=n)
 
 
 def _wrong_motion(part, motion, comparison, fp, n):
@@ -268,32 +284,47 @@ def _wrong_motion(part, motion, comparison, fp, n):
     tol = fp["tolerance"]
     for mistake in fp["parts"][part]["mistakes"]:
         if matches(motion.values, mistake["values"], tol):
-            return (f"✗ Recognised a common mistake: {mistake['name']}. {mistake['hint']}",
-                    (mistake["id"],))
+            return (_recognised(mistake), (mistake["id"],))
     shown = _Q_DDOT if part == "1b" else _Q_DDOT[:3]
     wrong = [k for k in shown if k in comparison and comparison[k][0] != "right"] or \
-        [k for k, (state, _) in comparison.items() if state != "right"]
+        [k for k, (state, _count) in comparison.items() if state != "right"]
     right = [k for k in shown if k in comparison and comparison[k][0] == "right"]
-    agree = f" ({labelled(EX1, right)} agree{'s' * (len(right) == 1)})." if right else "."
-    text = [f"Your equations solve for the accelerations, but {labelled(EX1, wrong)} "
-            f"differ{'s' * (len(wrong) == 1)} from the reference at "
-            f"{max(comparison[k][1] for k in wrong)} of {n} test points{agree}"]
+    agree = "." if not right else \
+        _(" ({unknowns} agrees).").format(unknowns=labelled(EX1, right)) if len(right) == 1 else \
+        _(" ({unknowns} agree).").format(unknowns=labelled(EX1, right))
+    differ = _("Your equations solve for the accelerations, but {unknowns} differs from the "
+               "reference at {count} of {total} test points{agree}") if len(wrong) == 1 else \
+        _("Your equations solve for the accelerations, but {unknowns} differ from the "
+          "reference at {count} of {total} test points{agree}")
+    text = [differ.format(unknowns=labelled(EX1, wrong), total=n, agree=agree,
+                          count=max(comparison[k][1] for k in wrong))]
     text += _missing_inputs(motion.plain.used)
     return " ".join(text), ()
+
+
+def _recognised(mistake) -> str:
+    """The feedback naming a recognised mistake, with its hint (the fingerprints' English,
+    translated by the catalog)."""
+    return _("✗ Recognised a common mistake: {name}. {hint}").format(
+        name=_(mistake["name"]), hint=_(mistake["hint"]))
 
 
 def _missing_inputs(used) -> list[str]:
     """Cheap hints: parameters every correct answer contains."""
     hints = []
     if "g" not in used:
-        hints.append("g does not appear: gravity acts on both particles.")
+        hints.append(_("g does not appear: gravity acts on both particles."))
     forces = [k for k in ("f1x", "f1y", "f2x", "f2y") if k not in used]
     if forces:
-        hints.append(f"{', '.join(forces)} do{'es' * (len(forces) == 1)} not appear: both "
-                     "applied forces act on the system.")
+        text = _("{symbols} does not appear: both applied forces act on the system.") \
+            if len(forces) == 1 else \
+            _("{symbols} do not appear: both applied forces act on the system.")
+        hints.append(text.format(symbols=", ".join(forces)))
     masses = [k for k in ("m1", "m2") if k not in used]
     if masses:
-        hints.append(f"{', '.join(masses)} do{'es' * (len(masses) == 1)} not appear.")
+        text = _("{symbols} does not appear.") if len(masses) == 1 else \
+            _("{symbols} do not appear.")
+        hints.append(text.format(symbols=", ".join(masses)))
     return hints
 
 
@@ -310,22 +341,24 @@ def grade_2a(answer, fp) -> Result:
         answer = answer[0]
     exprs = residuals(answer, name, EXPECTED["2a"])
     if len(exprs) != 1:
-        raise Wrong(f"{name} has {len(exprs)} equations; expected {EXPECTED['2a']} — with θ "
-                    "the only generalized coordinate there is one equation of motion.")
+        raise Wrong(_("{name} has {count} equations; expected {expected} — with θ the only "
+                      "generalized coordinate there is one equation of motion.").format(
+                          name=name, count=len(exprs), expected=EXPECTED["2a"]))
     plain = in_placeholders(exprs, EX2, name)
     pins = sorted(plain.used & set(PINS))
     if pins:
-        raise Wrong(f"{name} contains the pin forces {', '.join(pins)}: they do no work and do "
-                    "not enter the Euler–Lagrange equation in θ.")
+        raise Wrong(_("{name} contains the pin forces {forces}: they do no work and do not "
+                      "enter the Euler–Lagrange equation in θ.").format(
+                          name=name, forces=", ".join(pins)))
     if "tau" not in plain.used:
-        raise Wrong(f"{name} does not contain τ (fourbar.tau): the equation of motion relates "
-                    "the actuation torque to the crank's motion.")
+        raise Wrong(_("{name} does not contain τ (fourbar.tau): the equation of motion relates "
+                      "the actuation torque to the crank's motion.").format(name=name))
     points = fp["exercise2"]["points"]
     n = len(points["theta"])
     linear = linear_system(compile_answer(plain, EX2), points, ["tau"], n)
     if linear.nonlinear:
-        raise Wrong(f"{name} is not linear in τ: the torque enters the equation of motion "
-                    "linearly.")
+        raise Wrong(_("{name} is not linear in τ: the torque enters the equation of motion "
+                      "linearly.").format(name=name))
     coefficient, rhs = linear.A[:, 0, 0], linear.b[:, 0]
     _check_coefficient(coefficient, points, name)
     values = {"tau": rhs / coefficient}
@@ -337,9 +370,10 @@ def grade_2a(answer, fp) -> Result:
     for wanted in ("both", fourbar_models.STATED_BRANCH):
         for model in models:
             if fits[model] == wanted:
-                head = f"Correct: your equation gives the right τ at all {n} test points." \
-                    if wanted == "both" else "Correct: " + fourbar_models.branch_sentence(
-                        "your equation is", model_fits(values, fp, model)["tau"], branches)
+                head = _("Correct: your equation gives the right τ at all {total} test "
+                         "points.").format(total=n) if wanted == "both" else \
+                    _("Correct: {sentence}").format(sentence=fourbar_models.branch_sentence(
+                        _("your equation is"), model_fits(values, fp, model)["tau"], branches))
                 return Result("2a", "correct", 20, 20,
                               " ".join(x for x in (head, fourbar_models.MODEL_NOTES[model]) if x))
     comparisons = {m: compare(values, fp["exercise2"]["reference"][m], tol) for m in models}
@@ -349,23 +383,23 @@ def grade_2a(answer, fp) -> Result:
     for model in models:
         if fits[model] == fourbar_models.OTHER_BRANCH:
             raise Wrong(" ".join(x for x in (
-                fourbar_models.other_branch_sentence("Your equation is", branches),
+                fourbar_models.other_branch_sentence(_("Your equation is"), branches),
                 fourbar_models.MODEL_NOTES[model]) if x), ("2a.other_branch",))
     for model in models:
         for mistake in fp["parts"]["2a"]["mistakes"]:
             if matches(values, mistake["values"][model], tol):
-                raise Wrong(f"✗ Recognised a common mistake: {mistake['name']}. "
-                            f"{mistake['hint']}", (mistake["id"],))
+                raise Wrong(_recognised(mistake), (mistake["id"],))
     model = models[0]
-    raise Wrong(" ".join([f"Your equation is linear in τ, but the τ it gives differs from the "
-                          f"reference at {comparisons[model]['tau'][1]} of {n} test points.",
+    raise Wrong(" ".join([_("Your equation is linear in τ, but the τ it gives differs from the "
+                            "reference at {count} of {total} test points.").format(
+                                count=comparisons[model]["tau"][1], total=n),
                           *_missing_inputs_2(plain.used), *model_note_wrong(models)]))
 
 
 def model_note_wrong(models) -> list[str]:
     """The note on a wrong answer judged in two inertia models (one without I_i): it matches
     neither."""
-    return [fourbar_models.NEITHER_MODEL] if len(models) > 1 else []
+    return [_(fourbar_models.NEITHER_MODEL)] if len(models) > 1 else []
 
 
 def _check_coefficient(coefficient, points, name):
@@ -375,22 +409,25 @@ def _check_coefficient(coefficient, points, name):
     vanishing = (np.abs(coefficient) <= 1e-12) | (np.abs(coefficient) < COLLAPSE * typical)
     if vanishing.any():
         at, guess = state_text(points, int(np.nonzero(vanishing)[0][0]))
-        raise Wrong(f"τ's coefficient in {name} is zero at {int(vanishing.sum())} of {n} test "
-                    f"points (at {at}{guess}): the equation does not determine τ there, while "
-                    "the equation of motion does at every state.")
+        raise Wrong(_("τ's coefficient in {name} is zero at {count} of {total} test points (at "
+                      "{state}{guess}): the equation does not determine τ there, while the "
+                      "equation of motion does at every state.").format(
+                          name=name, count=int(vanishing.sum()), total=n, state=at,
+                          guess=guess))
     if np.any(np.abs(coefficient) > typical / COLLAPSE):
         at, guess = state_text(points, int(np.argmax(np.abs(coefficient))), "divided")
-        raise Wrong(f"At {at} {name} is unbounded{guess}: far larger than at every other test "
-                    "state, it is not defined there. Do not divide the equation by a factor "
-                    "that can vanish.")
+        raise Wrong(_("At {state} {name} is unbounded{guess}: far larger than at every other "
+                      "test state, it is not defined there. Do not divide the equation by a "
+                      "factor that can vanish.").format(state=at, name=name, guess=guess))
 
 
 def _missing_inputs_2(used) -> list[str]:
     hints = []
     if "G" not in used:
-        hints.append("G does not appear: gravity acts on every link.")
+        hints.append(_("G does not appear: gravity acts on every link."))
     masses = [k for k in ("m1", "m2", "m3") if k not in used]
     if masses:
-        hints.append(f"{', '.join(masses)} do{'es' * (len(masses) == 1)} not appear: every link "
-                     "has mass.")
+        text = _("{symbols} does not appear: every link has mass.") if len(masses) == 1 else \
+            _("{symbols} do not appear: every link has mass.")
+        hints.append(text.format(symbols=", ".join(masses)))
     return hints

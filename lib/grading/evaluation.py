@@ -29,6 +29,7 @@ import sympy as sp
 
 from lib.grading.answers import Exercise, Plain, labelled
 from lib.grading.feedback import Wrong, state_text, text_of
+from lib.grading.language import _
 
 __all__ = ["COLLAPSE", "Compiled", "agreement", "check_rank", "compare", "compile_answer",
            "linear_system", "matches", "model_fits", "solve"]
@@ -43,37 +44,41 @@ class Compiled:
         self.m = len(plain.exprs)
         symbols = [exercise.symbol[k] for k in self.keys]
         if any(e.has(sp.zoo, sp.nan, sp.oo, -sp.oo) for e in plain.exprs):
-            raise Wrong("Your answer contains zoo (complex infinity), nan or oo: sympy met a "
-                        "division by zero or an undefined value while building it.")
+            raise Wrong(_("Your answer contains zoo (complex infinity), nan or oo: sympy met a "
+                          "division by zero or an undefined value while building it."))
         try:
             self.function = sp.lambdify(symbols, plain.exprs, modules="numpy")
         except (KeyError, TypeError, ValueError, NotImplementedError, SyntaxError) as error:
-            raise Wrong("Your answer cannot be evaluated numerically (it contains "
-                        f"{type(error).__name__}: {text_of(error)[:60]}).") from None
+            raise Wrong(_("Your answer cannot be evaluated numerically (it contains {kind}: "
+                          "{error}).").format(kind=type(error).__name__,
+                                              error=text_of(error)[:60])) from None
 
     def __call__(self, columns: Mapping, n: int) -> np.ndarray:
         with np.errstate(all="ignore"):
             try:
                 results = self.function(*(columns[k] for k in self.keys))
             except (ArithmeticError, TypeError, ValueError, NameError, AttributeError) as error:
-                raise Wrong("Your answer cannot be evaluated numerically "
-                            f"({type(error).__name__}: {text_of(error)[:80]}).") from None
+                raise Wrong(_("Your answer cannot be evaluated numerically ({kind}: "
+                              "{error}).").format(kind=type(error).__name__,
+                                                  error=text_of(error)[:80])) from None
             out = np.empty((self.m, n), dtype=complex)
             for i, r in enumerate(results):
                 try:
                     out[i] = np.broadcast_to(np.asarray(r, dtype=complex), (n,))
                 except (TypeError, ValueError):
-                    raise Wrong(f"Entry {i + 1} of your answer does not evaluate to a number "
-                                f"(it gives {type(r).__name__}).") from None
+                    raise Wrong(_("Entry {entry} of your answer does not evaluate to a number "
+                                  "(it gives {kind}).").format(entry=i + 1,
+                                                               kind=type(r).__name__)) from None
         if not np.all(np.isfinite(out)):
             bad = ~np.isfinite(out)
             rows = sorted({int(i) + 1 for i in np.nonzero(bad)[0]})
-            raise Wrong(f"Your answer evaluates to nan or infinity (entry {rows[0]}, at "
-                        f"{int(bad.any(axis=0).sum())} of {n} test points): a division by "
-                        "zero or a zoo (complex infinity) in it?")
+            raise Wrong(_("Your answer evaluates to nan or infinity (entry {entry}, at "
+                          "{count} of {total} test points): a division by zero or a zoo "
+                          "(complex infinity) in it?").format(
+                              entry=rows[0], count=int(bad.any(axis=0).sum()), total=n))
         if np.any(np.abs(out.imag) > 1e-9 * (1 + np.abs(out.real))):
-            raise Wrong("Your answer has complex values at the test points (sp.I, or a "
-                        "square root or logarithm of a negative number?).")
+            raise Wrong(_("Your answer has complex values at the test points (sp.I, or a "
+                          "square root or logarithm of a negative number?)."))
         return out.real
 
 
@@ -171,7 +176,7 @@ def solve(A: np.ndarray, b: np.ndarray) -> _Solution:
     does not matter — unless it vanishes at a point where it does elsewhere, which makes the
     equation 0 = 0 there: :func:`_row_anomalies`); then which unknowns are determined and
     whether the system is consistent."""
-    n, _, k = A.shape
+    n, _rows, k = A.shape
     vanishing, unbounded = _row_anomalies(A, b)
     A, b = A * ~vanishing[:, :, None], b * ~vanishing
     A, b, zero_rows = _without_constant_rows(A, b)
@@ -255,26 +260,28 @@ def check_rank(solution, unknowns, points, exercise, name, what):
     if solution.unbounded is not None and solution.unbounded.any():
         p, row = (int(i) for i in np.argwhere(solution.unbounded)[0])
         at, guess = state_text(points, p, "divided", exercise.angles)
-        raise Wrong(f"At {at} equation {row + 1} of {name} is unbounded{guess}: far larger "
-                    "than at every other test state, it is not defined there, where the "
-                    "reference's equations are. Do not divide an equation by a factor that "
-                    "can vanish.")
+        raise Wrong(_("At {state} equation {row} of {name} is unbounded{guess}: far larger "
+                      "than at every other test state, it is not defined there, where the "
+                      "reference's equations are. Do not divide an equation by a factor that "
+                      "can vanish.").format(state=at, row=row + 1, name=name, guess=guess))
     undetermined = [k for k, ok in zip(unknowns, solution.determined, strict=True) if not ok]
     if not undetermined:
         return
     lost = ~solution.determined_at.all(axis=1)
     if lost.all():
-        raise Wrong(f"{name} does not determine {labelled(exercise, undetermined)}: its "
-                    f"equations are not independent enough (rank {solution.rank} for "
-                    f"{len(unknowns)} unknowns).")
+        raise Wrong(_("{name} does not determine {unknowns}: its equations are not "
+                      "independent enough (rank {rank} for {count} unknowns).").format(
+                          name=name, unknowns=labelled(exercise, undetermined),
+                          rank=solution.rank, count=len(unknowns)))
     p = int(np.nonzero(lost)[0][0])
     keys = [k for k, ok in zip(unknowns, solution.determined_at[p], strict=True) if not ok]
     at, guess = state_text(points, p, angles=exercise.angles)
-    raise Wrong(f"At {at} your equations do not determine {labelled(exercise, keys)}{guess}: "
-                f"{name} loses rank there ({int(lost.sum())} of "
-                f"{len(lost)} test states), while the reference's equations determine "
-                f"{what} at every state — equations multiplied by a factor that vanishes at "
-                "some state are not equivalent there.")
+    raise Wrong(_("At {state} your equations do not determine {unknowns}{guess}: {name} loses "
+                  "rank there ({count} of {total} test states), while the reference's "
+                  "equations determine {what} at every state — equations multiplied by a "
+                  "factor that vanishes at some state are not equivalent there.").format(
+                      state=at, unknowns=labelled(exercise, keys), guess=guess, name=name,
+                      count=int(lost.sum()), total=len(lost), what=what))
 
 
 def model_fits(values: Mapping, fp, model) -> dict:

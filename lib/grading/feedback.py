@@ -23,6 +23,8 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 
+from lib.grading.language import _
+
 __all__ = ["Result", "Undecided", "Wrong", "describe", "state_text", "text_of"]
 
 
@@ -40,12 +42,14 @@ class Result:
 
     def line(self) -> str:
         """The one-line summary a check cell prints."""
+        values = {"part": self.part, "points": _number(self.points),
+                  "max_points": self.max_points, "feedback": self.feedback}
         if self.verdict == "undecided":
-            return (f"? {self.part} — undecided (flagged for a human), "
-                    f"{_number(self.points)}/{self.max_points} points so far. {self.feedback}")
-        mark = "✓" if self.verdict == "correct" else "✗"
-        return f"{mark} {self.part} — {_number(self.points)}/{self.max_points} points. " \
-               f"{self.feedback}"
+            return _("? {part} — undecided (flagged for a human), {points}/{max_points} points "
+                     "so far. {feedback}").format(**values)
+        if self.verdict == "correct":
+            return _("✓ {part} — {points}/{max_points} points. {feedback}").format(**values)
+        return _("✗ {part} — {points}/{max_points} points. {feedback}").format(**values)
 
 
 def _number(x) -> str:
@@ -76,16 +80,16 @@ def describe(value) -> str:
     """A short description of an object for the feedback: its type and, briefly, itself."""
     kind = type(value).__name__
     if isinstance(value, sp.MatrixBase):
-        return f"a {value.rows}×{value.cols} Matrix"
+        return _("a {rows}×{cols} Matrix").format(rows=value.rows, cols=value.cols)
     if isinstance(value, (list, tuple)):
-        return f"a {kind} of {len(value)}"
+        return _("a {kind} of {count}").format(kind=kind, count=len(value))
     if isinstance(value, Mapping):
-        return f"a dict with keys {sorted(map(text_of, value))[:8]}"
+        return _("a dict with keys {keys}").format(keys=sorted(map(text_of, value))[:8])
     if value is None:
         return "None"
     text = text_of(repr(str(value))) if isinstance(value, str) else \
         text_of(value) if isinstance(value, (int, float, bool)) else ""
-    return f"{kind} {text[:40]}".strip() if text else f"a {kind}"
+    return f"{kind} {text[:40]}".strip() if text else _("a {kind}").format(kind=kind)
 
 
 _SPECIAL = ((0.0, "0"), (np.pi / 2, "π/2"), (-np.pi / 2, "−π/2"), (np.pi, "π"), (-np.pi, "π"))
@@ -119,6 +123,10 @@ def state_text(points, p: int, how: str = "multiplied",
                                         abs(np.sin(float(points[a][p])))) < 1e-9]
     key = (special or angles)[0]
     theta, name = float(points[key][p]), _angle_name(key)
-    guess = f" ({how} by cos {name}?)" if abs(np.cos(theta)) < 1e-9 else \
-        f" ({how} by sin {name}?)" if abs(np.sin(theta)) < 1e-9 else ""
+    guesses = {("multiplied", "cos"): _(" (multiplied by cos {angle}?)"),
+               ("multiplied", "sin"): _(" (multiplied by sin {angle}?)"),
+               ("divided", "cos"): _(" (divided by cos {angle}?)"),
+               ("divided", "sin"): _(" (divided by sin {angle}?)")}
+    factor = "cos" if abs(np.cos(theta)) < 1e-9 else "sin" if abs(np.sin(theta)) < 1e-9 else None
+    guess = guesses[how, factor].format(angle=name) if factor else ""
     return f"{name} = {_angle_text(theta)}", guess

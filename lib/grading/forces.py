@@ -43,15 +43,19 @@ from lib.grading.evaluation import (
     solve,
 )
 from lib.grading.feedback import Result, Wrong, describe, state_text, text_of
+from lib.grading.language import _
 
 __all__ = ["grade_2b"]
 
 _QUANTITIES = {"tau": ("tau",), "F_O": ("F_Ox", "F_Oy"), "F_A": ("F_Ax", "F_Ay"),
                "F_B": ("F_Bx", "F_By"), "F_C": ("F_Cx", "F_Cy")}
 _CREDIT = {"tau": 8, "F_O": 3, "F_A": 3, "F_B": 3, "F_C": 3}
-_MEANING = {"F_O": "the force of the ground on link 1 at O", "F_A": "the force of link 1 on "
-            "link 2 at A", "F_B": "the force of link 2 on link 3 at B",
-            "F_C": "the force of the ground on link 3 at C"}
+def _meaning(pin: str) -> str:
+    """What a pin force is, for the feedback."""
+    return {"F_O": _("the force of the ground on link 1 at O"),
+            "F_A": _("the force of link 1 on link 2 at A"),
+            "F_B": _("the force of link 2 on link 3 at B"),
+            "F_C": _("the force of the ground on link 3 at C")}[pin]
 
 
 def grade_2b(answer, fp) -> Result:
@@ -111,25 +115,27 @@ def _solved_form(answer: Mapping, points, n):
     for quantity, keys in _QUANTITIES.items():
         label = f"{name}[{quantity!r}]"
         if quantity not in found:
-            problems[quantity] = f"{name} has no {quantity!r}"
+            problems[quantity] = _("{name} has no {quantity}").format(name=name,
+                                                                      quantity=repr(quantity))
             continue
         try:
-            _, value = found[quantity]
+            value = found[quantity][1]
             entries = [scalar(value, label)] if quantity == "tau" else _pair(value, label)
             plain = in_placeholders(entries, EX2, label)
             unknown = sorted(plain.used & {"tau", *PINS})
             if unknown:
-                raise Wrong(f"{label} still contains the unknowns {', '.join(unknown)}: in the "
-                            "mapping form every value is solved (in θ, φ, ψ, their rates and "
-                            "the parameters)")
+                raise Wrong(_("{label} still contains the unknowns {unknowns}: in the mapping "
+                              "form every value is solved (in θ, φ, ψ, their rates and the "
+                              "parameters)").format(label=label, unknowns=", ".join(unknown)))
             table = compile_answer(plain, EX2)(points, n)
         except Wrong as wrong:
-            problems[quantity] = wrong.message.rstrip(".")
+            problems[quantity] = wrong.message.rstrip(".。")
             continue
         used |= plain.used
         values |= dict(zip(keys, table, strict=True))
     if extra:
-        problems["extra"] = f"(Ignored keys, which name no quantity of 2b: {', '.join(extra)}.)"
+        problems["extra"] = _("(Ignored keys, which name no quantity of 2b: {keys}.)").format(
+            keys=", ".join(extra))
     return values, problems, used
 
 
@@ -146,7 +152,8 @@ def _pair(value, name):
     else:
         entries = None
     if entries is None or len(entries) != 2:
-        raise Wrong(f"{name} is {describe(value)}; expected a pair (Fx, Fy).")
+        raise Wrong(_("{name} is {what}; expected a pair (Fx, Fy).").format(
+            name=name, what=describe(value)))
     return [scalar(x, name) for x in entries]
 
 
@@ -157,22 +164,24 @@ def _equation_form(answer, points, n):
     plain = in_placeholders(exprs, EX2, name)
     unknowns = [k for k in ("tau", *PINS) if k in plain.used]
     if not unknowns:
-        raise Wrong(f"{name} contains neither τ nor a pin force (fourbar.tau, fourbar.F_Ox, "
-                    "...): the nine equations are in these unknowns.")
+        raise Wrong(_("{name} contains neither τ nor a pin force (fourbar.tau, fourbar.F_Ox, "
+                      "...): the nine equations are in these unknowns.").format(name=name))
     linear = linear_system(compile_answer(plain, EX2), points, unknowns, n)
     if linear.nonlinear:
-        raise Wrong(f"{name} is not linear in {labelled(EX2, linear.nonlinear)}: Newton–Euler "
-                    "equations are linear in the torque and the pin forces.")
+        raise Wrong(_("{name} is not linear in {unknowns}: Newton–Euler equations are linear "
+                      "in the torque and the pin forces.").format(
+                          name=name, unknowns=labelled(EX2, linear.nonlinear)))
     solution = solve(linear.A, linear.b)
     if solution.zero_rows:
         rows = ", ".join(map(str, solution.zero_rows))
-        raise Wrong(f"Equation {rows} of {name} contains no unknown and is not zero at the test "
-                    "states.")
+        raise Wrong(_("Equation {rows} of {name} contains no unknown and is not zero at the "
+                      "test states.").format(rows=rows, name=name))
     if not solution.consistent.all():
-        raise Wrong(f"{name} is inconsistent at {int((~solution.consistent).sum())} of {n} "
-                    "test points: no torque and pin forces satisfy all of its equations.")
+        raise Wrong(_("{name} is inconsistent at {count} of {total} test points: no torque and "
+                      "pin forces satisfy all of its equations.").format(
+                          name=name, count=int((~solution.consistent).sum()), total=n))
     if solution.unbounded.any():
-        check_rank(solution, unknowns, points, EX2, name, "τ and the pin forces")
+        check_rank(solution, unknowns, points, EX2, name, _("τ and the pin forces"))
     problems, values = {}, {}
     for j, key in enumerate(unknowns):
         if solution.determined[j]:
@@ -181,13 +190,16 @@ def _equation_form(answer, points, n):
         absent = [k for k in keys if k not in plain.used]
         loose = [k for k in keys if k in plain.used and k not in values]
         if absent:
-            problems[quantity] = f"{labelled(EX2, absent)} {_verb(absent, 'does', 'do')} not " \
-                                 "appear in your equations"
+            text = _("{unknowns} does not appear in your equations") if len(absent) == 1 else \
+                _("{unknowns} do not appear in your equations")
+            problems[quantity] = text.format(unknowns=labelled(EX2, absent))
         elif loose:
-            problems[quantity] = f"your equations do not determine {labelled(EX2, loose)}" + \
-                _where_rank_is_lost(solution, [unknowns.index(k) for k in loose], points)
+            problems[quantity] = _("your equations do not determine {unknowns}{where}").format(
+                unknowns=labelled(EX2, loose), where=_where_rank_is_lost(
+                    solution, [unknowns.index(k) for k in loose], points))
     if len(exprs) < 9:
-        problems["count"] = f"({len(exprs)} equations: the three links give nine)"
+        problems["count"] = _("({count} equations: the three links give nine)").format(
+            count=len(exprs))
     return values, problems, plain.used
 
 
@@ -197,11 +209,8 @@ def _where_rank_is_lost(solution, columns, points) -> str:
     if lost.all() or not lost.any():
         return ""
     at, guess = state_text(points, int(np.nonzero(lost)[0][0]))
-    return f" at {at}{guess}: they lose rank there ({int(lost.sum())} of {len(lost)} test states)"
-
-
-def _verb(items, one: str, many: str) -> str:
-    return one if len(items) == 1 else many
+    return _(" at {state}{guess}: they lose rank there ({count} of {total} test states)").format(
+        state=at, guess=guess, count=int(lost.sum()), total=len(lost))
 
 
 _NOTES_2B = ("count", "extra")
@@ -217,8 +226,8 @@ def _score_2b(values, problems, used, fp, n) -> Result:
     verdict = "undecided" if undecided else "correct" if points == 20 else "wrong"
     if verdict == "correct":
         fully = all(_branch_of(values, fp, model, k) == "both" for k in _QUANTITIES)
-        head = f"Correct: τ and all four pin forces are right at all {n} test points." if fully \
-            else "Correct: " + " ".join(lines)
+        head = _("Correct: τ and all four pin forces are right at all {total} test points.") \
+            .format(total=n) if fully else _("Correct: {sentence}").format(sentence=" ".join(lines))
         notes = [problems[k] for k in _NOTES_2B if k in problems]
         return Result("2b", "correct", 20, 20, " ".join(
             x for x in (head, *notes, fourbar_models.MODEL_NOTES[model]) if x), mistakes)
@@ -247,34 +256,41 @@ def _score_2b_in(model, values, problems, fp, n):
     for quantity, keys in _QUANTITIES.items():
         label = "τ" if quantity == "tau" else quantity
         if quantity in problems:
-            lines.append(f"{label}: 0 — {problems[quantity]}.")
+            lines.append(_("{quantity}: 0 — {problem}.").format(quantity=label,
+                                                                 problem=problems[quantity]))
             continue
         states = [comparison[k][0] for k in keys]
         branch = _branch_of(values, fp, model, quantity)
         if branch in ("both", fourbar_models.STATED_BRANCH):
             points += _CREDIT[quantity]
-            lines.append(f"{label} right (+{_CREDIT[quantity]})." if branch == "both" else
-                         f"{label} right for the {branch} assembly (+{_CREDIT[quantity]}).")
+            # the branch is STATED_BRANCH, "open"
+            text = _("{quantity} right (+{credit}).") if branch == "both" else \
+                _("{quantity} right for the open assembly (+{credit}).")
+            lines.append(text.format(quantity=label, credit=_CREDIT[quantity]))
         elif branch == fourbar_models.OTHER_BRANCH:
             other.append(label)
-            lines.append(f"{label}: right for the {branch} assembly only (0/{_CREDIT[quantity]}).")
+            lines.append(_("{quantity}: right for the crossed assembly only (0/{credit}).")
+                         .format(quantity=label, credit=_CREDIT[quantity]))
         elif "wrong" not in states:
             undecided = True
-            lines.append(f"{label}: nearly right — flagged for a human.")
+            lines.append(_("{quantity}: nearly right — flagged for a human.").format(
+                quantity=label))
         else:
             wrong_keys.extend(k for k in keys if comparison[k][0] != "right")
-            lines.append(f"{label}: wrong (0/{_CREDIT[quantity]}).")
+            lines.append(_("{quantity}: wrong (0/{credit}).").format(quantity=label,
+                                                                    credit=_CREDIT[quantity]))
     mistakes, hints = _mistakes_2b(values, wrong_keys, fp, model, reference)
     on_branch = [q for q in _QUANTITIES if q not in problems
                  and _branch_of(values, fp, model, q) == fourbar_models.STATED_BRANCH]
     if on_branch:
         first = _QUANTITIES[on_branch[0]][0]
         ok = model_fits({first: values[first]}, fp, model)[first]
-        hints.append(fourbar_models.branch_sentence("Your values are", ok, branches))
+        hints.append(fourbar_models.branch_sentence(_("Your values are"), ok, branches))
     if other:
         mistakes = (*mistakes, "2b.other_branch")
-        hints.append(fourbar_models.other_branch_sentence(f"{', '.join(other)} "
-                                                   f"{_verb(other, 'is', 'are')}", branches))
+        what = _("{quantities} is") if len(other) == 1 else _("{quantities} are")
+        hints.append(fourbar_models.other_branch_sentence(
+            what.format(quantities=", ".join(other)), branches))
     return points, lines + hints, tuple(mistakes), undecided, model
 
 
@@ -294,15 +310,17 @@ def _mistakes_2b(values, wrong_keys, fp, model, reference):
     pins = sorted({k[:3] for k in flipped})
     if pins:
         mistakes.append("2b.pin_sign")
-        meaning = "; ".join(f"{p} is {_MEANING[p]}" for p in pins)
-        hints.append(f"✗ {', '.join(k for k in flipped)} {'has' if len(flipped) == 1 else 'have'}"
-                     f" the opposite sign: {meaning}.")
+        meaning = "; ".join(_("{pin} is {meaning}").format(pin=p, meaning=_meaning(p))
+                            for p in pins)
+        text = _("✗ {components} has the opposite sign: {meaning}.") if len(flipped) == 1 else \
+            _("✗ {components} have the opposite sign: {meaning}.")
+        hints.append(text.format(components=", ".join(flipped), meaning=meaning))
     if rest:
         subset = {k: values[k] for k in rest}
         for mistake in fp["parts"]["2b"]["mistakes"]:
             if matches(subset, mistake["values"][model], tol):
                 mistakes.append(mistake["id"])
-                hints.append(f"✗ Recognised a common mistake: {mistake['name']}. "
-                             f"{mistake['hint']}")
+                hints.append(_("✗ Recognised a common mistake: {name}. {hint}").format(
+                    name=_(mistake["name"]), hint=_(mistake["hint"])))
                 break
     return tuple(mistakes), hints

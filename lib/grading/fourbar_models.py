@@ -39,6 +39,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from lib.grading.language import N_, Messages, _
+
 __all__ = ["BRANCHES", "INERTIAS", "MODELS", "MODEL_NOTES", "OTHER_BRANCH", "STATED_BRANCH",
            "branch_fit", "branch_sentence", "candidate_models", "other_branch_sentence"]
 
@@ -48,23 +50,24 @@ BRANCHES = ("open", "crossed")
 STATED_BRANCH = "open"
 OTHER_BRANCH = "crossed"
 #: What each branch is, for the feedback.
-BRANCH_MEANING = {"open": "B to the left of the diagonal from A to C",
-                  "crossed": "B to the right of the diagonal from A to C"}
+BRANCH_MEANING = Messages({"open": N_("B to the left of the diagonal from A to C"),
+                           "crossed": N_("B to the right of the diagonal from A to C")})
 #: The inertia models of the fingerprints' references.
 MODELS = ("rigid", "point_mass", "uniform_rod")
 INERTIAS = frozenset({"I1", "I2", "I3"})
 
 #: The note on an accepted answer without I_i, by the model it matched.
-MODEL_NOTES = {
+MODEL_NOTES = Messages({
     "rigid": "",
-    "point_mass": "(Point-mass links, I1 = I2 = I3 = 0: accepted, the statement gives the "
-                  "links' masses only.)",
-    "uniform_rod": "(Uniform slender rods, I_i = m_i L_i²/12 with L = a, h, b: accepted, the "
-                   "statement gives the links' masses only.)",
-}
-#: The note on a wrong answer without I_i.
-NEITHER_MODEL = ("(Without I1, I2, I3 your answer was judged both as point-mass links, "
-                 "I_i = 0, and as uniform slender rods, I_i = m_i L_i²/12: it matches neither.)")
+    "point_mass": N_("(Point-mass links, I1 = I2 = I3 = 0: accepted, the statement gives the "
+                     "links' masses only.)"),
+    "uniform_rod": N_("(Uniform slender rods, I_i = m_i L_i²/12 with L = a, h, b: accepted, the "
+                      "statement gives the links' masses only.)"),
+})
+#: The note on a wrong answer without I_i (English: translated where it is used, with _).
+NEITHER_MODEL = N_("(Without I1, I2, I3 your answer was judged both as point-mass links, "
+                   "I_i = 0, and as uniform slender rods, I_i = m_i L_i²/12: it matches "
+                   "neither.)")
 
 
 def candidate_models(used) -> tuple[str, ...]:
@@ -97,21 +100,26 @@ def _count(branches, branch) -> int:
 
 
 def branch_sentence(what: str, ok, branches) -> str:
-    """The feedback on an answer right on the stated branch only (full points)."""
+    """The feedback on an answer right on the stated branch only (full points). ``what`` is the
+    sentence's subject with its verb, translated ("τ is"; in Chinese the subject alone)."""
     other = np.asarray(branches) == OTHER_BRANCH
     off = int(np.sum(~np.asarray(ok, dtype=bool) & other))
-    return (f"{what} right for the {STATED_BRANCH} assembly (at all "
-            f"{_count(branches, STATED_BRANCH)} of its test points); the fingerprints test both "
-            f"assemblies, and at {off} of the {_count(branches, OTHER_BRANCH)} "
-            f"{OTHER_BRANCH}-assembly points your answer gives other values, as an explicit "
-            f"closure φ(θ), ψ(θ) for the {STATED_BRANCH} assembly does — the one the statement "
-            "asks for: full points.")
+    # the branches' names are written out: STATED_BRANCH is "open", OTHER_BRANCH "crossed"
+    return _("{what} right for the open assembly (at all {stated} of its test points); the "
+             "fingerprints test both assemblies, and at {off} of the {other} crossed-assembly "
+             "points your answer gives other values, as an explicit closure φ(θ), ψ(θ) for the "
+             "open assembly does — the one the statement asks for: full points.").format(
+                 what=what, stated=_count(branches, STATED_BRANCH), off=off,
+                 other=_count(branches, OTHER_BRANCH))
 
 
 def other_branch_sentence(what: str, branches) -> str:
-    """The feedback on an answer right on the other branch only (no points)."""
-    return (f"✗ {what} right for the {OTHER_BRANCH} assembly ({BRANCH_MEANING[OTHER_BRANCH]}) "
-            f"at all {_count(branches, OTHER_BRANCH)} of its points, but not for the "
-            f"{STATED_BRANCH} one ({BRANCH_MEANING[STATED_BRANCH]}), which the statement asks "
-            f"a closed-form answer to be for: your closure φ(θ), ψ(θ) takes the other "
-            "intersection of the two circles (flip the sign in front of arccos).")
+    """The feedback on an answer right on the other branch only (no points); ``what`` as for
+    :func:`branch_sentence`."""
+    return _("✗ {what} right for the crossed assembly ({crossed_meaning}) at all {other} of its "
+             "points, but not for the open one ({open_meaning}), which the statement asks a "
+             "closed-form answer to be for: your closure φ(θ), ψ(θ) takes the other intersection "
+             "of the two circles (flip the sign in front of arccos).").format(
+                 what=what, crossed_meaning=BRANCH_MEANING[OTHER_BRANCH],
+                 other=_count(branches, OTHER_BRANCH),
+                 open_meaning=BRANCH_MEANING[STATED_BRANCH])

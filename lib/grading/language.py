@@ -14,10 +14,10 @@ kernels, and the set-up cell of a notebook downloaded from the Chinese edition s
     python -m lib.grading.language           # bring CATALOG in step with the code and data
     python -m lib.grading.language --check   # exit 1 if a message is untranslated or fuzzy
 
->>> set_language("en"); _("✗ {part} — {points}/{max_points} points.")
-'✗ {part} — {points}/{max_points} points.'
->>> set_language("zh_CN"); _("✗ {part} — {points}/{max_points} points.")
-'✗ {part} — {points}/{max_points} 分。'
+>>> set_language("en"); _("✗ {part} — {points}/{max_points} points. {feedback}")
+'✗ {part} — {points}/{max_points} points. {feedback}'
+>>> set_language("zh_CN"); _("✗ {part} — {points}/{max_points} points. {feedback}")
+'✗ {part} — {points}/{max_points} 分。{feedback}'
 >>> set_language(None)  # back to the environment's choice
 """
 
@@ -26,14 +26,30 @@ from __future__ import annotations
 import ast
 import json
 import os
-import re
 import string
 import sys
+from collections.abc import Mapping
 from functools import cache
 from pathlib import Path
 
-__all__ = ["CATALOG", "LANGUAGES", "VARIABLE", "_", "catalog_problems", "language", "main",
-           "messages", "set_language", "translations", "update"]
+__all__ = [
+    "CATALOG",
+    "LANGUAGES",
+    "N_",
+    "VARIABLE",
+    "LanguageError",
+    "Messages",
+    "_",
+    "catalog_problems",
+    "code_messages",
+    "data_messages",
+    "language",
+    "main",
+    "messages",
+    "set_language",
+    "translations",
+    "update",
+]
 
 LANGUAGES = ("en", "zh_CN")
 VARIABLE = "BOOK_LANGUAGE"
@@ -78,6 +94,36 @@ def _(message: str) -> str:
     return translations(language()).get(message, message)
 
 
+def N_(message: str) -> str:
+    """Mark a message for the catalog without translating it (gettext's ``gettext_noop``): a
+    module's constant, made at import, is translated where it is read (:class:`Messages`)."""
+    return message
+
+
+class Messages(Mapping):
+    """A module's table of messages (each marked with :func:`N_`), translated when read: the
+    language is the one at the time of the feedback, not of the import.
+
+    >>> notes = Messages({"none": "", "one": N_("(λ is eliminated in your answer.)")})
+    >>> set_language("zh_CN"); notes["one"]
+    '（你的答案中消去了 λ。）'
+    >>> set_language(None); notes["one"], notes["none"]
+    ('(λ is eliminated in your answer.)', '')
+    """
+
+    def __init__(self, messages: Mapping[str, str]):
+        self._messages = dict(messages)
+
+    def __getitem__(self, key):
+        return _(self._messages[key])
+
+    def __iter__(self):
+        return iter(self._messages)
+
+    def __len__(self):
+        return len(self._messages)
+
+
 @cache
 def translations(language: str = "zh_CN", catalog: Path | None = None) -> dict[str, str]:
     """A language's translations, English → translated; fuzzy and empty ones left out."""
@@ -96,7 +142,8 @@ def _literal(node) -> str | None:
 
 
 def code_messages(root: Path = LIB) -> dict[str, str]:
-    """Every literal passed to ``_`` in lib's grading and problem code → where it is."""
+    """Every literal passed to ``_`` (or marked with ``N_``) in lib's grading and problem
+    code → where it is."""
     found = {}
     paths = []
     for source in SOURCES:
@@ -106,7 +153,7 @@ def code_messages(root: Path = LIB) -> dict[str, str]:
         tree = ast.parse(path.read_text(encoding="utf-8"))
         for node in ast.walk(tree):
             if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
-                    and node.func.id == "_" and node.args):
+                    and node.func.id in ("_", "N_") and node.args):
                 text = _literal(node.args[0])
                 if text is not None:
                     found.setdefault(text, f"{path.relative_to(root.parent)}:{node.lineno}")
@@ -114,23 +161,26 @@ def code_messages(root: Path = LIB) -> dict[str, str]:
 
 
 def data_messages(files: list[Path] | None = None) -> dict[str, str]:
-    """The mistakes' names and hints and the problems' hints in the fingerprint files."""
+    """The sentences of the fingerprint files the feedback shows: each mistake's name and hint
+    (homework parts and practice problems), and each practice problem's title and hint.
+    ``files``: the homework's fingerprints and the practice ones (default: the assignment's)."""
     from lib.grading.checks import assignment_file
 
     found = {}
     for path in files or [assignment_file("fingerprints.json"), assignment_file("practice.json")]:
-        def walk(value, where):
-            if isinstance(value, dict):
-                for key, item in value.items():
-                    if key in ("name", "hint", "title") and isinstance(item, str) and " " in item:
-                        found.setdefault(item, f"{path.name}:{where}/{key}")
-                    else:
-                        walk(item, f"{where}/{key}")
-            elif isinstance(value, list):
-                for item in value:
-                    walk(item, where)
-
-        walk(json.loads(path.read_text(encoding="utf-8")), "")
+        data = json.loads(path.read_text(encoding="utf-8"))
+        entries = [(f"parts/{key}", part, ()) for key, part in data.get("parts", {}).items()]
+        entries += [(f"problems/{key}", problem, ("title", "hint"))
+                    for key, problem in data.get("problems", {}).items()]
+        for where, entry, own in entries:
+            for field in own:
+                if entry.get(field):
+                    found.setdefault(entry[field], f"{path.name}:{where}/{field}")
+            for mistake in entry.get("mistakes", []):
+                for field in ("name", "hint"):
+                    if mistake.get(field):
+                        found.setdefault(mistake[field],
+                                         f"{path.name}:{where}/{mistake['id']}/{field}")
     return found
 
 
@@ -191,8 +241,6 @@ def catalog_problems(catalog: Path = CATALOG) -> list[str]:
         elif _fields(entry.string) != _fields(text):
             problems.append(f"the translation's fields {_fields(entry.string)} are not the "
                             f"English's {_fields(text)}: {start!r}")
-        elif re.findall(r"\d", text) and False:  # numbers may be rewritten (e.g. 2× → 两倍)
-            pass
     return problems
 
 

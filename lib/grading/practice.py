@@ -30,6 +30,7 @@ from sympy.physics.mechanics import dynamicsymbols
 
 from lib.grading.answers import Exercise
 from lib.grading.feedback import Result, Wrong
+from lib.grading.language import N_, _
 from lib.symbols import t
 
 __all__ = ["PATH", "exercise", "grade_problem", "keys", "load", "problem", "statement",
@@ -97,7 +98,8 @@ def symbols(key: str, data=None) -> tuple:
 def statement(key: str, data=None) -> str:
     """The problem's title and statement, in Markdown."""
     entry = problem(key, data)
-    return f"**{entry['title']}** ({entry['max_points']:g} points). {entry['statement']}"
+    return _("**{title}** ({points} points). {statement}").format(
+        title=_(entry["title"]), points=f"{entry['max_points']:g}", statement=entry["statement"])
 
 
 def exercise(key: str, data=None) -> Exercise:
@@ -119,7 +121,7 @@ def _exercise(key: str, signature: str) -> Exercise:
         aliases = {spelling: multipliers[0] for spelling in ("lam1", "lambda1", "lambda")
                    if spelling not in functions}
     return Exercise.declared(key, parameters, functions, aliases,
-                             source=f"in symbols({key!r})", angles=angles)
+                             source=N_("in symbols({key})"), angles=angles)
 
 
 def grade_problem(key: str, answer, data) -> Result:
@@ -130,6 +132,7 @@ def grade_problem(key: str, answer, data) -> Result:
     entry = problem(key, data)
     judge = problem_kinds.JUDGES.get(entry["kind"])
     if judge is None:
-        raise Wrong(f"The problem {key!r} has a kind this checker does not know "
-                    f"({entry['kind']!r}); update the student edition.")
+        raise Wrong(_("The problem {key} has a kind this checker does not know ({kind}); "
+                      "update the student edition.").format(key=repr(key),
+                                                           kind=repr(entry["kind"])))
     return judge(key, answer, data)

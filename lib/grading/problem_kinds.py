@@ -20,7 +20,7 @@ Every wrong answer says why; a recognised mistake is named with its hint (``Resu
 at the special angles, and the state is named.
 
 >>> from lib.grading import practice
->>> x, theta, *_ = practice.symbols("cart_pendulum_lagrange")
+>>> x, theta, *_others = practice.symbols("cart_pendulum_lagrange")
 >>> try:
 ...     grade_motion("cart_pendulum_lagrange", [x.diff(t)], practice.load())
 ... except Wrong as wrong:
@@ -46,13 +46,23 @@ from lib.grading.evaluation import (
     solve,
 )
 from lib.grading.feedback import Result, Undecided, Wrong, describe, text_of
+from lib.grading.language import _
 from lib.grading.practice import exercise, problem
 from lib.symbols import t
 
 __all__ = ["JUDGES", "grade_equivalence", "grade_motion", "grade_quantities", "t"]
 
-EQUATIONS = "a list of equations (sp.Eq, or expressions meaning \"= 0\"), a column Matrix, " \
-            "or one Eq between matrices"
+
+
+def _equations() -> str:
+    """What an answer of equations should be, for the feedback."""
+    return _("a list of equations (sp.Eq, or expressions meaning \"= 0\"), a column Matrix, or "
+             "one Eq between matrices")
+
+
+def _recognised_text(mistake) -> str:
+    return _("✗ Recognised a common mistake: {name}. {hint}").format(
+        name=_(mistake["name"]), hint=_(mistake["hint"]))
 
 
 def _recognised(values, entry, tol):
@@ -84,7 +94,7 @@ def _with_constraints(A, b, unknowns, entry, n):
             extended[:, A.shape[1] + i, keys.index(key)] = values
         rhs[:, i] = row["b"]
     return extended, np.concatenate([b, rhs], axis=1), keys, \
-        "(The constraint at acceleration level, c̈ = 0, was added.)"
+        _("(The constraint at acceleration level, c̈ = 0, was added.)")
 
 
 def motion_values(key, answer, data, name=None):
@@ -92,34 +102,38 @@ def motion_values(key, answer, data, name=None):
     answer of equations of motion at the problem's points; raises Wrong."""
     entry, ex = problem(key, data), exercise(key, data)
     name = name or f"answer_{key}"
-    plain = in_placeholders(residuals(answer, name, EQUATIONS), ex, name)
+    plain = in_placeholders(residuals(answer, name, _equations()), ex, name)
     accelerations = [c + "_ddot" for c in _coordinates(entry)]
     multipliers = entry["multipliers"]
     if not plain.used & set(accelerations):
-        raise Wrong(f"{name} contains no acceleration (no second time derivative such as "
-                    "q.diff(t, 2)): equations of motion determine the accelerations.")
+        raise Wrong(_("{name} contains no acceleration (no second time derivative such as "
+                      "q.diff(t, 2)): equations of motion determine the accelerations.").format(
+                          name=name))
     points = entry["points"]
     n = len(next(iter(points.values())))
     unknowns = [k for k in (*accelerations, *multipliers) if k in plain.used]
     linear = linear_system(compile_answer(plain, ex), points, unknowns, n)
     if linear.nonlinear:
-        raise Wrong(f"{name} is not linear in {labelled(ex, linear.nonlinear)}: equations of "
-                    "motion are linear in the accelerations (and the multipliers).")
+        raise Wrong(_("{name} is not linear in {unknowns}: equations of motion are linear in "
+                      "the accelerations (and the multipliers).").format(
+                          name=name, unknowns=labelled(ex, linear.nonlinear)))
     A, b, unknowns, note = _with_constraints(linear.A, linear.b, unknowns, entry, n)
     solution = solve(A, b)
     if solution.zero_rows:
-        raise Wrong(f"Equation {', '.join(map(str, solution.zero_rows))} of {name} contains no "
-                    "acceleration and is not zero at the test states: it is not an equation "
-                    "of motion.")
-    check_rank(solution, unknowns, points, ex, name, "the accelerations")
+        raise Wrong(_("Equation {rows} of {name} contains no acceleration and is not zero at "
+                      "the test states: it is not an equation of motion.").format(
+                          rows=", ".join(map(str, solution.zero_rows)), name=name))
+    check_rank(solution, unknowns, points, ex, name, _("the accelerations"))
     if not solution.consistent.all():
-        raise Wrong(f"{name} is inconsistent: no accelerations satisfy all of its equations at "
-                    f"{int((~solution.consistent).sum())} of {n} test points.")
+        raise Wrong(_("{name} is inconsistent: no accelerations satisfy all of its equations at "
+                      "{count} of {total} test points.").format(
+                          name=name, count=int((~solution.consistent).sum()), total=n))
     values = dict(zip(unknowns, solution.u.T, strict=True))
     missing = [k for k in accelerations if k not in values]
     if missing:
-        raise Wrong(f"{name} does not determine {labelled(ex, missing)}: the equations must "
-                    "determine every coordinate's acceleration.")
+        raise Wrong(_("{name} does not determine {unknowns}: the equations must determine "
+                      "every coordinate's acceleration.").format(
+                          name=name, unknowns=labelled(ex, missing)))
     lam = {k: values.pop(k) for k in multipliers if k in values}
     return values, lam, plain, note
 
@@ -133,13 +147,14 @@ def _convention(lam, entry, ex) -> str:
         ratio = value[usable] / reference[usable]
         if usable.any() and np.allclose(ratio, ratio[0], rtol=1e-6):
             factor = float(ratio[0])
-            notes.append(f"{k} has the problem's convention (L̄ = T − V + λc)." if
-                         abs(factor - 1) < 1e-6 else
-                         f"{k} is {factor:.4g} times the problem's (L̄ = T − V + λc): another "
-                         "sign or scaling of the constraint, accepted.")
+            notes.append(_("{multiplier} has the problem's convention (L̄ = T − V + λc).")
+                         .format(multiplier=k) if abs(factor - 1) < 1e-6 else
+                         _("{multiplier} is {factor} times the problem's (L̄ = T − V + λc): "
+                           "another sign or scaling of the constraint, accepted.").format(
+                               multiplier=k, factor=f"{factor:.4g}"))
         else:
-            notes.append(f"{k} is a state-dependent multiple of the problem's: fine, the "
-                         "accelerations decide.")
+            notes.append(_("{multiplier} is a state-dependent multiple of the problem's: fine, "
+                           "the accelerations decide.").format(multiplier=k))
     return " ".join(notes)
 
 
@@ -150,23 +165,26 @@ def grade_motion(key, answer, data) -> Result:
     tol = data["tolerance"]
     comparison = compare(values, entry["reference"], tol)
     n = len(next(iter(entry["points"].values())))
-    states = {state for state, _ in comparison.values()}
+    states = {state for state, _count in comparison.values()}
     if states == {"right"}:
-        text = [f"Correct: your equations give the right {labelled(ex, list(values))} at all "
-                f"{n} test points.", _convention(lam, entry, ex) if lam else "", note]
+        text = [_("Correct: your equations give the right {unknowns} at all {total} test "
+                  "points.").format(unknowns=labelled(ex, list(values)), total=n),
+                _convention(lam, entry, ex) if lam else "", note]
         return Result(key, "correct", entry["max_points"], entry["max_points"],
                       " ".join(x for x in text if x))
     if "wrong" not in states:
-        raise Undecided("Your accelerations agree with the reference at most test points or "
-                        "nearly: rounded numbers? A human will look at it.")
+        raise Undecided(_("Your accelerations agree with the reference at most test points or "
+                          "nearly: rounded numbers? A human will look at it."))
     mistake = _recognised(values, entry, tol)
     if mistake:
-        raise Wrong(f"✗ Recognised a common mistake: {mistake['name']}. {mistake['hint']}",
-                    (mistake["id"],))
-    wrong = [k for k, (state, _) in comparison.items() if state != "right"]
-    raise Wrong(f"Your equations solve for the accelerations, but {labelled(ex, wrong)} "
-                f"differ{'s' * (len(wrong) == 1)} from the reference at "
-                f"{max(comparison[k][1] for k in wrong)} of {n} test points. {entry['hint']}")
+        raise Wrong(_recognised_text(mistake), (mistake["id"],))
+    wrong = [k for k, (state, _count) in comparison.items() if state != "right"]
+    text = _("Your equations solve for the accelerations, but {unknowns} differs from the "
+             "reference at {count} of {total} test points. {hint}") if len(wrong) == 1 else \
+        _("Your equations solve for the accelerations, but {unknowns} differ from the "
+          "reference at {count} of {total} test points. {hint}")
+    raise Wrong(text.format(unknowns=labelled(ex, wrong), total=n, hint=_(entry["hint"]),
+                            count=max(comparison[k][1] for k in wrong)))
 
 
 # =========================================================================== quantities
@@ -186,7 +204,8 @@ def _entries(value, count, label):
     if isinstance(value, sp.MatrixBase):
         value = list(value)
     if not isinstance(value, (list, tuple, np.ndarray)) or len(value) != count:
-        raise Wrong(f"{label} is {describe(value)}; expected a pair (x, y) of components")
+        raise Wrong(_("{name} is {what}; expected a pair (x, y) of components").format(
+            name=label, what=describe(value)))
     return [scalar(v, label) for v in value]
 
 
@@ -208,18 +227,19 @@ def _mapping_values(key, answer: Mapping, entry, ex, points, n):
         elif len(components) > 1 and all(parts):
             raw, keys_used = [answer[p[0]] for p in parts], [p[0] for p in parts]
         else:
-            problems[quantity] = f"{name} has no {quantity!r}"
+            problems[quantity] = _("{name} has no {quantity}").format(name=name,
+                                                                      quantity=repr(quantity))
             continue
         used.update(map(id, keys_used))
         try:
             plain = in_placeholders(_entries(raw, len(components), label), ex, label)
             left = sorted(plain.used & unknowns)
             if left:
-                raise Wrong(f"{label} still contains the unknowns {', '.join(left)}: in a dict "
-                            "every value is solved")
+                raise Wrong(_("{label} still contains the unknowns {unknowns}: in a dict every "
+                              "value is solved").format(label=label, unknowns=", ".join(left)))
             table = compile_answer(plain, ex)(points, n)
         except Wrong as wrong:
-            problems[quantity] = wrong.message.rstrip(".")
+            problems[quantity] = wrong.message.rstrip(".。")
             continue
         values |= dict(zip(components, table, strict=True))
     extra = sorted(text_of(k) for k in answer if id(k) not in used)
@@ -229,32 +249,36 @@ def _mapping_values(key, answer: Mapping, entry, ex, points, n):
 def _equation_values(key, answer, entry, ex, points, n):
     """{component: values} of equations linear in the unknowns, solved at every point."""
     name = f"answer_{key}"
-    plain = in_placeholders(residuals(answer, name, EQUATIONS), ex, name)
+    plain = in_placeholders(residuals(answer, name, _equations()), ex, name)
     declared = [e["name"] for e in entry["symbols"] if e["role"] in ("unknowns", "multipliers")]
     unknowns = [k for k in declared if k in plain.used]
     asked = [c for cs in entry["quantities"].values() for c in cs]
     if not unknowns or not set(asked) & set(unknowns):
-        raise Wrong(f"{name} contains none of the unknowns {', '.join(asked)}; expected a dict "
-                    f"{{{', '.join(repr(q) for q in entry['quantities'])}: ...}} or equations "
-                    "in the unknowns.")
+        raise Wrong(_("{name} contains none of the unknowns {unknowns}; expected a dict "
+                      "{{{keys}: ...}} or equations in the unknowns.").format(
+                          name=name, unknowns=", ".join(asked),
+                          keys=", ".join(repr(q) for q in entry["quantities"])))
     linear = linear_system(compile_answer(plain, ex), points, unknowns, n)
     if linear.nonlinear:
-        raise Wrong(f"{name} is not linear in {labelled(ex, linear.nonlinear)}.")
+        raise Wrong(_("{name} is not linear in {unknowns}.").format(
+            name=name, unknowns=labelled(ex, linear.nonlinear)))
     solution = solve(linear.A, linear.b)
     if solution.zero_rows:
-        raise Wrong(f"Equation {', '.join(map(str, solution.zero_rows))} of {name} contains no "
-                    "unknown and is not zero at the test states.")
+        raise Wrong(_("Equation {rows} of {name} contains no unknown and is not zero at the "
+                      "test states.").format(rows=", ".join(map(str, solution.zero_rows)),
+                                             name=name))
     wanted = [k for k in unknowns if k in asked]
     determined = dict(zip(unknowns, solution.determined, strict=True))
     if not all(determined[k] for k in wanted) or \
             (solution.unbounded is not None and solution.unbounded.any()):
-        check_rank(solution, unknowns, points, ex, name, "them")
+        check_rank(solution, unknowns, points, ex, name, _("them"))
     if not solution.consistent.all():
-        raise Wrong(f"{name} is inconsistent at {int((~solution.consistent).sum())} of {n} "
-                    "test points.")
+        raise Wrong(_("{name} is inconsistent at {count} of {total} test points.").format(
+            name=name, count=int((~solution.consistent).sum()), total=n))
     values = dict(zip(unknowns, solution.u.T, strict=True))
-    problems = {q: f"{name} does not contain {', '.join(cs)}" for q, cs in
-                entry["quantities"].items() if not all(c in values for c in cs)}
+    problems = {q: _("{name} does not contain {components}").format(
+        name=name, components=", ".join(cs))
+        for q, cs in entry["quantities"].items() if not all(c in values for c in cs)}
     return {k: values[k] for k in wanted}, problems, []
 
 
@@ -280,31 +304,35 @@ def grade_quantities(key, answer, data) -> Result:
     for quantity, components in quantities.items():
         if quantity in problems:
             wrong.append(quantity)
-            texts.append(f"{quantity}: {problems[quantity]}.")
+            texts.append(_("{quantity}: {problem}.").format(quantity=quantity,
+                                                             problem=problems[quantity]))
             continue
         states = {comparison[c][0] for c in components}
         (right if states == {"right"} else wrong if "wrong" in states else close).append(
             quantity)
     score = share * len(right)
     if right:
-        texts.insert(0, f"{', '.join(right)}: right at all {n} test points.")
+        texts.insert(0, _("{quantities}: right at all {total} test points.").format(
+            quantities=", ".join(right), total=n))
     if wrong and not problems.keys() & set(wrong):
         off = {c: values[c] for q in wrong for c in quantities[q]}
         mistake = _recognised(off, entry, tol)
         if mistake:
-            texts.append(f"✗ Recognised a common mistake: {mistake['name']}. {mistake['hint']}")
+            texts.append(_recognised_text(mistake))
             return Result(key, "wrong", score, entry["max_points"], " ".join(texts),
                           (mistake["id"],))
-        texts.append(f"{', '.join(wrong)}: differ{'s' * (len(wrong) == 1)} from the reference. "
-                     f"{entry['hint']}")
+        text = _("{quantities}: differs from the reference. {hint}") if len(wrong) == 1 else \
+            _("{quantities}: differ from the reference. {hint}")
+        texts.append(text.format(quantities=", ".join(wrong), hint=_(entry["hint"])))
     if close:
-        texts.append(f"{', '.join(close)}: right at most test points or nearly — a human will "
-                     "look at it.")
+        texts.append(_("{quantities}: right at most test points or nearly — a human will look "
+                       "at it.").format(quantities=", ".join(close)))
     if extra:
-        texts.append(f"(Ignored keys, which name no quantity: {', '.join(extra)}.)")
+        texts.append(_("(Ignored keys, which name no quantity: {keys}.)").format(
+            keys=", ".join(extra)))
     verdict = "undecided" if close else "correct" if not wrong else "wrong"
     if verdict == "correct":
-        texts[0] = "Correct: " + texts[0]
+        texts[0] = _("Correct: {sentence}").format(sentence=texts[0])
     return Result(key, verdict, score, entry["max_points"], " ".join(texts))
 
 
@@ -320,7 +348,8 @@ def _own(sub, answer, label, data, P, n):
     except Undecided as undecided:
         verdict, why = "undecided", str(undecided)
     try:
-        plain = in_placeholders(residuals(answer, label, EQUATIONS), exercise(sub, data), label)
+        plain = in_placeholders(residuals(answer, label, _equations()), exercise(sub, data),
+                                label)
         return verdict, why, plain, compile_answer(plain, exercise(sub, data))(P, n)
     except Wrong as wrong:
         return "wrong", wrong.message, None, None
@@ -333,7 +362,8 @@ def _identity(terms, rhs, tol):
     if ok.all():
         return ""
     row = int(np.nonzero(~ok.all(axis=1))[0][0])
-    return f"row {row + 1} fails at {int((~ok[row]).sum())} of {ok.shape[1]} test points"
+    return _("row {row} fails at {count} of {total} test points").format(
+        row=row + 1, count=int((~ok[row]).sum()), total=ok.shape[1])
 
 
 def _matrix(value, shape, label, ex, P, n):
@@ -348,14 +378,15 @@ def grade_equivalence(key, answer, data) -> Result:
     name = f"answer_{key}"
     wanted = ("a", "b", "b_implies_a", "a_implies_b")
     if not isinstance(answer, Mapping):
-        raise Wrong(f"{name} is {describe(answer)}; expected a dict with the keys "
-                    f"{', '.join(map(repr, wanted))}.")
+        raise Wrong(_("{name} is {what}; expected a dict with the keys {keys}.").format(
+            name=name, what=describe(answer), keys=", ".join(map(repr, wanted))))
     P = entry["identity_points"]
     n = len(next(iter(P.values())))
     own = {}
     for side in ("a", "b"):
         if side not in answer:
-            own[side] = ("wrong", f"{name} has no key {side!r}", None, None)
+            own[side] = ("wrong", _("{name} has no key {key}").format(name=name, key=repr(side)),
+                         None, None)
         else:
             own[side] = _own(entry[side], answer[side], f"{name}[{side!r}]", data, P, n)
     half, tol = entry["max_points"] / 2, data["tolerance"]["identity"]
@@ -364,27 +395,33 @@ def grade_equivalence(key, answer, data) -> Result:
                              ("(a) ⇒ (b), E_b(λ*) = C·E_a", "a_implies_b")):
         broken = [s for s, o in own.items() if o[3] is None]
         if broken:
-            texts.append(f"{title}: cannot be checked — {own[broken[0]][1]}")
+            texts.append(_("{title}: cannot be checked — {why}").format(
+                title=title, why=own[broken[0]][1]))
             continue
         if direction not in answer:
-            texts.append(f"{title}: 0 — {name} has no {direction!r}.")
+            texts.append(_("{title}: 0 — {name} has no {key}.").format(
+                title=title, name=name, key=repr(direction)))
             continue
         try:
             why = _direction(direction, answer[direction], own, entry, ex, P, n, tol, name, data)
         except Wrong as wrong:
-            texts.append(f"{title}: 0 — {wrong.message}")
+            texts.append(_("{title}: 0 — {why}").format(title=title, why=wrong.message))
             continue
         if why:
-            texts.append(f"{title}: 0 — the identity does not hold ({why}).")
+            texts.append(_("{title}: 0 — the identity does not hold ({why}).").format(
+                title=title, why=why))
             continue
         bad = [s for s, o in own.items() if o[0] != "correct"]
         if bad:
             undecided |= own[bad[0]][0] == "undecided"
-            texts.append(f"{title}: 0 — the identity holds, but your {bad[0]!r} is not right "
-                         f"as the answer to {entry[bad[0]]}: {own[bad[0]][1].split('. ')[0]}.")
+            texts.append(_("{title}: 0 — the identity holds, but your {key} is not right as the "
+                           "answer to {problem}: {why}.").format(
+                               title=title, key=repr(bad[0]), problem=entry[bad[0]],
+                               why=own[bad[0]][1].split(". ")[0]))
             continue
         total += half
-        texts.append(f"{title}: holds (numerically, at {n} random points), {half:g} points.")
+        texts.append(_("{title}: holds (numerically, at {total} random points), {points} "
+                       "points.").format(title=title, total=n, points=f"{half:g}"))
     verdict = "undecided" if undecided else "correct" if total == entry["max_points"] else "wrong"
     return Result(key, verdict, total, entry["max_points"], " ".join(texts))
 
@@ -396,7 +433,8 @@ def _direction(direction, value, own, entry, ex, P, n, tol, name, data):
         T = _matrix(value, (len(E_a), len(E_b)), label, ex, P, n)
         return _identity(T * E_b[None], E_a, tol)
     if not isinstance(value, Mapping) or not {"lam", "C"} <= set(value):
-        raise Wrong(f"{label} must be a dict {{\"lam\": λ*, \"C\": C}}; got {describe(value)}.")
+        raise Wrong(_("{name} must be a dict {{\"lam\": λ*, \"C\": C}}; got {what}.").format(
+            name=label, what=describe(value)))
     multipliers = [e["name"] for e in entry["symbols"] if e["role"] == "multipliers"]
     plain = in_placeholders([scalar(value["lam"], f"{label}['lam']")], ex, f"{label}['lam']")
     lam = compile_answer(plain, ex)(P, n)[0]

@@ -28,6 +28,7 @@ from lib.grading.answers import EX1, EXPECTED, Plain, in_placeholders, matrix_of
 from lib.grading.equations import grade_motion, q2_ddot
 from lib.grading.evaluation import compile_answer
 from lib.grading.feedback import Result, Undecided, Wrong, describe
+from lib.grading.language import _
 from lib.grading.timelimit import TimeLimit, time_is_up, time_limit
 
 __all__ = ["CONFIRM_TIME", "grade_1d", "grade_1e"]
@@ -96,7 +97,8 @@ def _identity(terms, rhs, tol) -> tuple[bool, str]:
     if ok.all():
         return True, ""
     row = int(np.nonzero(~ok.all(axis=1))[0][0])
-    return False, f"row {row + 1} fails at {int((~ok[row]).sum())} of {ok.shape[1]} test points"
+    return False, _("row {row} fails at {count} of {total} test points").format(
+        row=row + 1, count=int((~ok[row]).sum()), total=ok.shape[1])
 
 
 def _grade_proof(part, answer, fp) -> Result:
@@ -106,8 +108,8 @@ def _grade_proof(part, answer, fp) -> Result:
     max_points = homework.part(part).points
     name = f"answer_{part}"
     if not isinstance(answer, Mapping):
-        raise Wrong(f"{name} is {describe(answer)}; expected a dict with the keys "
-                    f"{', '.join(map(repr, spec['keys']))}.")
+        raise Wrong(_("{name} is {what}; expected a dict with the keys {keys}.").format(
+            name=name, what=describe(answer), keys=", ".join(map(repr, spec["keys"]))))
     P = _identity_points(int(fp["parts"][part]["identity_seed"]),
                          int(fp["parts"][part]["identity_points"]))
     n = len(P["m1"])
@@ -115,7 +117,8 @@ def _grade_proof(part, answer, fp) -> Result:
     for key, sub in spec["equations"].items():
         label = f"{name}[{key!r}]"
         own[key] = _own(sub, answer[key], label, P, n, fp) if key in answer else \
-            _Own("wrong", f"{name} has no key {key!r} (your answer_{sub} belongs there)")
+            _Own("wrong", _("{name} has no key {key} (your {answer} belongs there)").format(
+                name=name, key=repr(key), answer=f"answer_{sub}"))
     points, feedback, undecided = 0.0, [], False
     for title, key, holds in spec["directions"]:
         credit, text, open_ = _direction(part, title, key, holds, answer, own, P, n, fp)
@@ -131,26 +134,31 @@ def _direction(part, title, key, holds_for, answer, own, P, n, fp):
     name = f"answer_{part}[{key!r}]"
     broken = [k for k, o in own.items() if o.E is None]
     if broken:
-        return 0.0, f"{title}: cannot be checked — {_first_sentence(own[broken[0]].why)}", False
+        return 0.0, _("{title}: cannot be checked — {why}").format(
+            title=title, why=_first_sentence(own[broken[0]].why)), False
     if key not in answer:
-        return 0.0, f"{title}: 0 — {name} is missing.", False
+        return 0.0, _("{title}: 0 — {name} is missing.").format(title=title, name=name), False
     try:
         holds, why, symbolic = holds_for(answer[key], own, P, n, fp["tolerance"]["identity"],
                                          name)
     except Wrong as wrong:
-        return 0.0, f"{title}: 0 — {wrong.message}", False
+        return 0.0, _("{title}: 0 — {why}").format(title=title, why=wrong.message), False
     if not holds:
-        return 0.0, f"{title}: 0 — the identity does not hold ({why}).", False
-    how = "confirmed symbolically" if symbolic else "confirmed numerically"
-    for verdict, outcome in (("wrong", "is wrong"), ("undecided", "could not be decided")):
+        return 0.0, _("{title}: 0 — the identity does not hold ({why}).").format(
+            title=title, why=why), False
+    how = _("confirmed symbolically") if symbolic else _("confirmed numerically")
+    for verdict in ("wrong", "undecided"):
         bad = [k for k, o in own.items() if o.verdict == verdict]
         if bad:
             sub = _PROOFS[part]["equations"][bad[0]]
-            text = (f"{title}: 0 — the identity holds ({how}), but your answer_{sub} {outcome}: "
-                    f"{_first_sentence(own[bad[0]].why)}")
-            return 0.0, text + (f" Fix {sub} first." if verdict == "wrong" else ""), \
+            text = _("{title}: 0 — the identity holds ({how}), but your {answer} is wrong: "
+                     "{why} Fix {part} first.") if verdict == "wrong" else \
+                _("{title}: 0 — the identity holds ({how}), but your {answer} could not be "
+                  "decided: {why}")
+            return 0.0, text.format(title=title, how=how, answer=f"answer_{sub}", part=sub,
+                                    why=_first_sentence(own[bad[0]].why)), \
                 verdict == "undecided"
-    return 7.5, f"{title}: holds ({how}), 7.5 points.", False
+    return 7.5, _("{title}: holds ({how}), 7.5 points.").format(title=title, how=how), False
 
 
 def _first_sentence(text: str) -> str:
@@ -176,8 +184,8 @@ def _b_implies_a(value, own, P, n, tol, name):
 def _a_implies_b(value, own, P, n, tol, name):
     """E_b(λ = λ*) = C·E_a with q2 on the coordinate map."""
     if not isinstance(value, Mapping) or not {"lam", "C"} <= set(value):
-        raise Wrong(f"{name} must be a dict {{\"lam\": λ*, \"C\": C}}; got "
-                    f"{describe(value)}.")
+        raise Wrong(_("{name} must be a dict {{\"lam\": λ*, \"C\": C}}; got {what}.").format(
+            name=name, what=describe(value)))
     (lam,), (lam_values,) = _values([scalar(value["lam"], f"{name}['lam']")],
                                     f"{name}['lam']", P, n)
     E_b_star = compile_answer(own["b"].plain, EX1)(dict(P) | {"lam": lam_values}, n)
@@ -257,7 +265,7 @@ def _vanishes(expr) -> bool:
         return False
     if expr == 0:
         return True
-    _, f = sfield(expr)
+    f = sfield(expr)[1]
     numerator = f.numer
     ring = numerator.ring
     if _S not in ring.symbols or _C not in ring.symbols:
