@@ -110,7 +110,9 @@ def private_imports(root: Path) -> list[str]:
                     aliases[module.split(".")[0]] = module.split(".")[0]
             elif f"{module}.{imported}" in found:  # from lib.x import y (a module)
                 aliases[asname or imported] = f"{module}.{imported}"
-            elif imported.startswith("_") and not imported.startswith("__") and module != name:
+            # ``_`` is gettext's name (lib.grading.language), public by convention
+            elif imported.startswith("_") and not imported.startswith("__") and module != name \
+                    and imported != "_":
                 bad.append(f"{path.relative_to(root)}:{line} imports {module}.{imported}")
         for node in ast.walk(tree):
             if not (isinstance(node, ast.Attribute) and node.attr.startswith("_")

@@ -5,7 +5,7 @@ Modules:
 - :mod:`lib.grading.checks`       ``check(part, answer)`` for the student, ``grade(part, answer)``
   for the grader: judges an answer by what it means, against fingerprints. Student-side, as
   are the modules it dispatches to (below, up to fourbar_models): they import only sympy, numpy,
-  :mod:`lib.symbols`, :mod:`lib.homework` and each other.
+  :mod:`lib.symbols`, :mod:`lib.homework` and each other (and babel, for the catalog).
 - :mod:`lib.grading.answers`      an answer read: its equations as residuals, its symbols
   matched by name to the exercise's placeholders (every spelling the book shows).
 - :mod:`lib.grading.evaluation`   the residuals' numbers at the fingerprint points, solved per
@@ -15,6 +15,9 @@ Modules:
 - :mod:`lib.grading.forces`       judges 2b: the actuation torque and the pin forces.
 - :mod:`lib.grading.feedback`     the verdict (``Result``) and the words of the feedback.
 - :mod:`lib.grading.timelimit`    the time limit every sympy call on an answer runs under.
+- :mod:`lib.grading.language`     the feedback's language (``set_language``, else
+  ``BOOK_LANGUAGE``, else English) and its gettext catalog, ``locale/zh_CN/LC_MESSAGES/
+  feedback.po``: every sentence goes through ``_``; ``python -m lib.grading.language [--check]``.
 - :mod:`lib.grading.fourbar_models` exercise 2's inertia models and assembly branches: what an
   answer's agreement with each means (student-side, imported by equations and forces).
 - :mod:`lib.grading.practice`     the practice problems on the student's side: their symbols

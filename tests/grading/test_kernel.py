@@ -56,3 +56,24 @@ def test_a_kernel_runs_code_in_its_sandbox_and_ends_with_it():
     finally:
         assert running.close() == []
     assert not running.alive()
+
+
+@pytest.mark.skipif(isolation.unavailable() is not None,
+                    reason=f"no sandbox here: {isolation.unavailable()}")
+def test_a_check_in_the_sandbox_gives_chinese_feedback_from_the_editions_catalog():
+    """The sandbox sees the edition copy only: lib.grading.language and its catalog are in it
+    (and babel, in the kernel's environment), so a notebook in zh_CN gets Chinese feedback."""
+    running = Kernel(edition_copy(ROOT), isolation.Limits(memory=1024 * 2**20), 120,
+                     isolate=True)
+    try:
+        assert running.start(60) is None
+        code = ("from lib.grading.language import set_language\n"
+                "from lib.grading.checks import grade\n"
+                "set_language('zh_CN')\n"
+                "line = grade('1a', 'F = m a').line()\n")
+        outcome, _size = running.execute(code, 60, 1000, {"line": "line"})
+        assert (outcome.status, outcome.error) == ("done", None)
+        line = outcome.reply["user_expressions"]["line"]["data"]["text/plain"]
+        assert line[1:].startswith("✗ 1a — 0/10 分。answer_1a 是一个 Python 字符串"), line
+    finally:
+        assert running.close() == []

@@ -13,7 +13,8 @@ MUTANTS = [
      "                             spelling_of(entry.name)}:",
      "            for spelling in {sympy_name}:"),
     ("an unknown symbol's feedback without the book's spelling",
-     '    return f" — did you mean {exercise.spelled(key)}?" if key else ""',
+     '    return _(" — did you mean {symbol}?").format(symbol=exercise.spelled(key)) '
+     'if key else ""',
      '    return ""'),
     ("a plain symbol for λ or τ refused",
      "        elif coordinate is not None and coordinate[1] == 0:",

@@ -9,11 +9,11 @@ MODULE = "lib/grading/feedback.py"
 TESTS = ["tests/grading/test_feedback.py", "tests/grading/test_checks.py"]
 MUTANTS = [
     ("a wrong answer's line marked ✓",
-     '        mark = "✓" if self.verdict == "correct" else "✗"',
-     '        mark = "✓" if self.verdict != "undecided" else "✗"'),
+     '        if self.verdict == "correct":\n            return _("✓',
+     '        if self.verdict != "undecided":\n            return _("✓'),
     ("sin θ guessed where cos θ vanishes",
-     '    guess = f" ({how} by cos {name}?)" if abs(np.cos(theta)) < 1e-9 else \\',
-     '    guess = f" ({how} by cos {name}?)" if abs(np.sin(theta)) < 1e-9 else \\'),
+     '    factor = "cos" if abs(np.cos(theta)) < 1e-9 else',
+     '    factor = "cos" if abs(np.sin(theta)) < 1e-9 else'),
     ("a student's object whose str fails breaks the feedback",
      "    except Exception:  # any failure of a foreign __str__",
      "    except ArithmeticError:  # any failure of a foreign __str__"),

@@ -15,5 +15,5 @@ MUTANTS = [
     ("a direction credited with wrong equations",
      'bad = [s for s, o in own.items() if o[0] != "correct"]', "bad = []"),
     ("rank loss of the equations not checked",
-     "        check_rank(solution, unknowns, points, ex, name, \"them\")", "        pass"),
+     "        check_rank(solution, unknowns, points, ex, name, _(\"them\"))", "        pass"),
 ]
