@@ -82,10 +82,18 @@ def test_the_book_workflow_builds_with_readmes_command_and_publishes_its_html():
     assert BUILD_COMMAND[:2] == ["build", "."] and "--path-output" not in BUILD_COMMAND
     upload = [step for step in steps(workflow)
               if step.get("uses", "").startswith("actions/upload-pages-artifact@")]
-    assert [step["with"]["path"] for step in upload] == ["_build/html"]
+    # both editions, as README builds them, side by side in the folder that is uploaded
+    chinese = f"{command} --language zh_CN"
+    assert [s["env"]["BOOK_REPOSITORY"] for s in steps(workflow) if s.get("run") == chinese] == [
+        "${{ github.repository }}"]
+    site = ".venv/bin/python -m lib.book.editions site"
+    from lib.book.editions import SITE
+    from lib.tasks import ROOT
+
+    assert [step["with"]["path"] for step in upload] == [SITE.relative_to(ROOT).as_posix()]
     order = [step.get("uses", step.get("run", "")).partition("@")[0] for step in steps(workflow)]
     assert (order.index("actions/checkout") < order.index("actions/setup-python")
-            < order.index(command) < order.index("actions/upload-pages-artifact")
-            < order.index("actions/deploy-pages"))
+            < order.index(command) < order.index(chinese) < order.index(site)
+            < order.index("actions/upload-pages-artifact") < order.index("actions/deploy-pages"))
     job = next(iter(workflow["jobs"].values()))
     assert job["permissions"]["pages"] == "write" and job["permissions"]["id-token"] == "write"

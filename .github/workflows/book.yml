@@ -1,4 +1,5 @@
-# Build the book with README's command and publish it on GitHub Pages, as Jupyter Book 1's
+# Build both editions of the book with README's commands and publish them on GitHub Pages,
+# side by side (the site's index forwards to the English one), as Jupyter Book 1's
 # documentation describes ("GitHub Pages and Actions"). In the repository's Settings → Pages,
 # set Source to "GitHub Actions". tests/test_workflows.py lints this file.
 name: book
@@ -43,6 +44,8 @@ jobs:
           path: |
             _build/.jupyter_cache
             _build/.lib-fingerprint
+            _build/edition-zh_CN/_build/.jupyter_cache
+            _build/edition-zh_CN/_build/.lib-fingerprint
           key: jupyter-book-cache-${{ hashFiles('requirements.txt', 'lib/**', 'book/**') }}
           restore-keys: jupyter-book-cache-
 
@@ -53,10 +56,21 @@ jobs:
           BOOK_BRANCH: ${{ github.event.repository.default_branch }}
         run: python3 -m lib.tasks book
 
+      # the Chinese edition, _build/html-zh_CN/: every page links to its English page and back
+      - name: Build the Chinese edition
+        env:
+          BOOK_REPOSITORY: ${{ github.repository }}
+          BOOK_BRANCH: ${{ github.event.repository.default_branch }}
+        run: python3 -m lib.tasks book --language zh_CN
+
+      # _build/site/: html/ and html-zh_CN/ side by side (the links between them are relative)
+      - name: Put both editions into one site
+        run: .venv/bin/python -m lib.book.editions site
+
       - name: Upload the book
         uses: actions/upload-pages-artifact@v4
         with:
-          path: _build/html
+          path: _build/site
 
       - name: Deploy to GitHub Pages
         id: deployment

@@ -22,4 +22,8 @@
   pages' buttons from the build's environment, and fetches _build/vendor/ when it is missing
 - :mod:`lib.book.downloads`         a downloaded notebook's set-up cell (it installs ``lib``
   at the book's commit where it is missing) and the extension that pins the served copies
+- :mod:`lib.book.editions`          the English and Chinese editions: the Chinese build, and
+  the extension that links every page to the same page of the other edition
+- :mod:`lib.book.translations`      the Chinese edition's gettext catalogs: kept in step with
+  the pages, counted and checked
 """

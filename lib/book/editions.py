@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import html
 import os
+import sys
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -137,6 +138,44 @@ def publish(work: Path, output: Path) -> Path:
     return output
 
 
+#: What a published site holds: both editions' folders side by side, as under _build/.
+SITE = ROOT / "_build" / "site"
+_REDIRECT = """<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{title}</title>
+<meta http-equiv="Refresh" content="0; url=html/index.html"></head>
+<body><p><a href="html/index.html">{title}</a> ·
+<a href="html-zh_CN/index.html" lang="zh-CN">{zh}</a></p></body></html>
+"""
+
+
+def build_instruction(language: str) -> str:
+    """README's command that builds an edition."""
+    chosen = edition(language)
+    option = "" if chosen.language == DEFAULT else f" --language {chosen.language}"
+    return f"python3 -m lib.tasks book{option}"
+
+
+def assemble_site(build: Path = ROOT / "_build", site: Path = SITE) -> Path:
+    """One folder to publish (GitHub Pages): both editions as built, side by side so that their
+    links between pages hold, and an index page that forwards to the English edition. Both
+    editions must have been built; a missing one is named with its command."""
+    import shutil
+
+    missing = [f"{name} (`{build_instruction(name)}`)" for name, chosen in EDITIONS.items()
+               if not (build / chosen.folder / "index.html").is_file()]
+    if missing:
+        raise EditionError(f"build the editions first: {', '.join(missing)}")
+    shutil.rmtree(site, ignore_errors=True)
+    site.mkdir(parents=True)
+    for chosen in EDITIONS.values():
+        shutil.copytree(build / chosen.folder, site / chosen.folder)
+    (site / "index.html").write_text(_REDIRECT.format(
+        title=html.escape(EDITIONS[DEFAULT].title), zh=html.escape(EDITIONS["zh_CN"].title)),
+        encoding="utf-8")
+    (site / ".nojekyll").write_text("")  # GitHub Pages: serve _static/ and _sources/ as they are
+    return site
+
+
 def language_of(environ: Mapping[str, str] | None = None) -> str:
     """The edition language in the environment (``BOOK_LANGUAGE``), English when unset."""
     value = (os.environ if environ is None else environ).get(LANGUAGE_VARIABLE)
@@ -227,8 +266,25 @@ def _patch_glue() -> None:
             module.retrieve_glue_data = glue_data_of_the_page(module.retrieve_glue_data)
 
 
+def main(argv: list[str]) -> int:
+    """``python -m lib.book.editions site``: :func:`assemble_site` into _build/site/."""
+    if argv != ["site"]:
+        print("usage: python -m lib.book.editions site   (both editions into _build/site/)")
+        return 2
+    try:
+        print(f"both editions are in {assemble_site()}")
+    except EditionError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 1
+    return 0
+
+
 def setup(app) -> dict:
     app.connect("html-page-context", _banner)
     app.connect("doctree-read", _translate_captions, priority=400)
     _patch_glue()
     return {"parallel_read_safe": True, "parallel_write_safe": True}
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -152,3 +152,31 @@ def test_the_glue_lookup_is_patched_once():
     for module in (roles, directives):
         original = module.retrieve_glue_data.original
         assert not hasattr(original, "original")
+
+
+# --- the published site ----------------------------------------------------------------------------
+def test_the_site_holds_both_editions_side_by_side(tmp_path):
+    build = tmp_path / "_build"
+    for folder in ("html", "html-zh_CN"):
+        (build / folder / "book").mkdir(parents=True)
+        (build / folder / "index.html").write_text(folder)
+        (build / folder / "book" / "a.html").write_text(folder)
+    site = editions.assemble_site(build, tmp_path / "site")
+    assert (site / "html" / "book" / "a.html").read_text() == "html"
+    assert (site / "html-zh_CN" / "book" / "a.html").read_text() == "html-zh_CN"
+    index = (site / "index.html").read_text()
+    assert 'url=html/index.html' in index and 'href="html-zh_CN/index.html"' in index
+    assert (site / ".nojekyll").exists()
+    # the edition links of a page hold in the site as under _build/
+    link = editions.switch_link("book/a.html", "en")
+    assert (site / "html" / "book" / _href(link)).resolve() == \
+        (site / "html-zh_CN" / "book" / "a.html").resolve()
+
+
+def test_a_site_without_both_editions_names_the_missing_one(tmp_path):
+    (tmp_path / "_build" / "html").mkdir(parents=True)
+    (tmp_path / "_build" / "html" / "index.html").write_text("en")
+    with pytest.raises(editions.EditionError) as error:
+        editions.assemble_site(tmp_path / "_build", tmp_path / "site")
+    assert str(error.value) == ("build the editions first: zh_CN "
+                                "(`python3 -m lib.tasks book --language zh_CN`)")
