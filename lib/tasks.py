@@ -199,19 +199,15 @@ def book(args) -> int:
     from lib.book import editions
 
     chosen = editions.edition(options.language)
-    output = editions.output_folder(chosen.language)
-    if chosen.language == editions.DEFAULT:
-        command, build = BUILD_COMMAND, ROOT / "_build"
-    else:
-        work = editions.work_folder(chosen.language)
-        command, build = editions.build_command(chosen.language, work), work / "_build"
-    if forget_stale_outputs(build):
+    if chosen.language != editions.DEFAULT:
+        # in the venv: the edition's _config.yml is written with its yaml
+        return _run([_bin("python"), "-m", "lib.book.editions", "build", chosen.language],
+                    env=environment)
+    if forget_stale_outputs():
         print("lib/ changed since the last build: every notebook runs again.", flush=True)
-    status = _run([_bin("jupyter-book"), *command], env=environment)
-    if status == 0 and chosen.language != editions.DEFAULT:
-        editions.publish(work, output)
+    status = _run([_bin("jupyter-book"), *BUILD_COMMAND], env=environment)
     if status == 0:
-        print(f"\nThe book is at {output / 'index.html'}")
+        print(f"\nThe book is at {editions.output_folder() / 'index.html'}")
     return status
 
 
@@ -250,16 +246,8 @@ def translations(_args) -> int:
     every page's messages, then merge (new ones untranslated, changed ones fuzzy), and print
     how much is translated (lib.book.translations)."""
     setup()
-    from lib.book import translations as catalogs
-
-    # the messages are the English pages': their notebooks run in English
-    status = catalogs.extract(_bin("jupyter-book"), environment={**os.environ,
-                                                                 "BOOK_LANGUAGE": "en"})
-    if status == 0:
-        status = catalogs.merge(_bin("sphinx-intl"))
-    if status == 0:
-        status = catalogs.main([])
-    return status
+    # in the venv: the catalogs are read and written with babel
+    return _run([_bin("python"), "-m", "lib.book.translations", "--update"])
 
 
 def test(args) -> int:

@@ -266,10 +266,39 @@ def _patch_glue() -> None:
             module.retrieve_glue_data = glue_data_of_the_page(module.retrieve_glue_data)
 
 
+def build(language: str, environ: Mapping[str, str] | None = None) -> int:
+    """Build a translated edition (``python3 -m lib.tasks book --language LANGUAGE`` runs this
+    in the venv): its notebooks rerun when lib/ changed, as the English book's; the exit
+    status."""
+    import subprocess
+
+    from lib.tasks import forget_stale_outputs
+
+    chosen = edition(language)
+    work = work_folder(chosen.language)
+    if forget_stale_outputs(work / "_build"):
+        print("lib/ changed since the last build: every notebook runs again.", flush=True)
+    jupyter_book = Path(sys.executable).parent / "jupyter-book"
+    environment = {**(os.environ if environ is None else environ),
+                   LANGUAGE_VARIABLE: chosen.language}
+    status = subprocess.run([str(jupyter_book), *build_command(chosen.language, work)],
+                            cwd=ROOT, env=environment).returncode
+    if status == 0:
+        output = publish(work, output_folder(chosen.language))
+        print(f"\nThe book is at {output / 'index.html'}")
+    return status
+
+
+USAGE = """usage: python -m lib.book.editions build zh_CN  (the Chinese edition: _build/html-zh_CN/)
+       python -m lib.book.editions site        (both editions into _build/site/)"""
+
+
 def main(argv: list[str]) -> int:
-    """``python -m lib.book.editions site``: :func:`assemble_site` into _build/site/."""
+    """``build LANGUAGE`` (:func:`build`) or ``site`` (:func:`assemble_site`)."""
+    if len(argv) == 2 and argv[0] == "build" and argv[1] in EDITIONS and argv[1] != DEFAULT:
+        return build(argv[1])
     if argv != ["site"]:
-        print("usage: python -m lib.book.editions site   (both editions into _build/site/)")
+        print(USAGE, file=sys.stderr)
         return 2
     try:
         print(f"both editions are in {assemble_site()}")

@@ -14,9 +14,10 @@ item or table cell of a page, as Sphinx extracts it (``sphinx-build -b gettext``
   editions: math, code, the targets of cross-references and citations, link URLs. A
   translation may reword the prose around them, never them.
 
-Command line: ``python3 -m lib.tasks translations`` (update), ``python -m lib.book.translations
-[--check] [CATALOG ...]`` (print the statistics; with ``--check``, fail on a fuzzy or
-untranslated message or a markup problem).
+Command line: ``python3 -m lib.tasks translations`` (``python -m lib.book.translations --update``:
+update, then print the statistics), ``python -m lib.book.translations [--check] [CATALOG ...]``
+(print the statistics; with ``--check``, fail on a fuzzy or untranslated message or a markup
+problem).
 
 >>> markup("Let $q = (x_1, y_1)$; see {eq}`eq-a1` and {doc}`the statement <statement>`.")
 ('$q = (x_1, y_1)$', '{doc}statement', '{eq}eq-a1')
@@ -232,7 +233,23 @@ def _drop_obsolete(path: Path) -> None:
             write_po(file, catalog, width=0)
 
 
+def update() -> int:
+    """Extract the English pages' messages and merge them into the catalogs (what
+    ``python3 -m lib.tasks translations`` runs); the exit status."""
+    import os
+
+    tools = Path(sys.executable).parent
+    # the messages are the English pages': their notebooks run in English
+    status = extract(tools / "jupyter-book", environment={**os.environ, "BOOK_LANGUAGE": "en"})
+    return status if status != 0 else merge(tools / "sphinx-intl")
+
+
 def main(argv: list[str]) -> int:
+    if "--update" in argv:
+        status = update()
+        if status != 0:
+            return status
+        argv = [arg for arg in argv if arg != "--update"]
     check = "--check" in argv
     paths = [Path(arg) for arg in argv if arg != "--check"] or catalogs()
     failures, translated, total = [], 0, 0

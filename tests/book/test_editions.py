@@ -154,7 +154,7 @@ def test_the_glue_lookup_is_patched_once():
         assert not hasattr(original, "original")
 
 
-# --- the published site ----------------------------------------------------------------------------
+# --- the published site ------------------------------------------------------------------------
 def test_the_site_holds_both_editions_side_by_side(tmp_path):
     build = tmp_path / "_build"
     for folder in ("html", "html-zh_CN"):

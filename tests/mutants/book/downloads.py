@@ -56,7 +56,8 @@ MUTANTS = [
      'if exception is not None or app.builder.format != "html" or \\',
      'if app.builder.format != "html" or \\', "failed_build"),
     ("a translated edition's copies set no language",
-     '    language = app.config.language if app.config.language not in (None, "", "en") else None\n',
+     '    language = app.config.language if app.config.language not in (None, "", "en") else '
+     'None\n',
      "    language = None\n", "check_in_chinese"),
     ("the cell overrides the reader's own language",
      '    os.environ.setdefault("BOOK_LANGUAGE", BOOK_LANGUAGE)',
