@@ -52,7 +52,11 @@ def text_of(html: str) -> str:
 
 def test_the_chinese_build_has_no_warnings(built):
     _, log = built
-    assert "WARNING" not in log and "build succeeded" in log, log[-4000:]
+    # (the kernels' own "running over TCP" notice is not the build's)
+    warnings = [line for line in log.splitlines()
+                if "WARNING" in line and "IPKernelApp" not in line]
+    assert not warnings, "\n".join(warnings)
+    assert "build succeeded" in log
 
 
 def test_every_page_is_in_chinese_with_its_language_declared(built):

@@ -220,8 +220,8 @@ def _quantities_lines(key: str) -> list[str]:
     for name, value in _solved(key).items():
         size = sum(sp.count_ops(v) for v in (value if isinstance(value, tuple) else (value,)))
         if size > SHOWN_OPS:
-            lines.append(f"(${name}$ written out has {size} operations; it follows from the "
-                         "equations above, which are linear in it.)")
+            lines.append(f"(${_label(name)}$ written out has {size} operations; it follows from "
+                         "the equations above, which are linear in it.)")
             continue
         label = name.replace("_", "_{", 1) + "}" if "_" in name else name
         rows = [(f"{label}_{{{axis}}}" if "_" not in name else f"{label[:-1]}{axis}}}", part)

@@ -21,9 +21,26 @@ __all__ = ["LINE_GLYPHS", "Written", "equation", "fitted", "glyphs", "in_order",
            "multiline", "proof", "sides", "table", "written"]
 
 
+# A multiplier a problem file names "lam" (Python has no λ keyword to spare: `lambda`) is λ on
+# the page, as "lam1" or "lam_1" is λ₁.
+_MULTIPLIER_NAME = re.compile(r"lam(?:_?(\d+))?")
+
+
 def latex(expr, **settings) -> str:
-    """LaTeX of a sympy object with dot notation for time derivatives; ``settings`` go to the
-    printer (``order="none"`` keeps the order of :func:`written`)."""
+    r"""LaTeX of a sympy object with dot notation for time derivatives; ``settings`` go to the
+    printer (``order="none"`` keeps the order of :func:`written`). A symbol named ``lam``
+    (``lam1``, ``lam_1``) is written λ (λ₁).
+
+    >>> latex(2 * sp.Symbol("lam") * sp.Symbol("x") + sp.Symbol("lam_1"))
+    '2 \\lambda x + \\lambda_{1}'
+    """
+    names = {}
+    for symbol in getattr(expr, "free_symbols", ()):
+        match = _MULTIPLIER_NAME.fullmatch(getattr(symbol, "name", ""))
+        if match:
+            names[symbol] = r"\lambda" + (f"_{{{match[1]}}}" if match[1] else "")
+    if names:
+        settings = {**settings, "symbol_names": {**names, **settings.get("symbol_names", {})}}
     return vlatex(expr, **settings)
 
 

@@ -13,11 +13,11 @@ c = (x_p - x)**2 + y_p**2 - l**2
 
 PROBLEM = Problem(
     key="cart_pendulum_cartesian", title="A pendulum on a cart: Cartesian coordinates",
-    statement=r"""The cart and pendulum of the previous problem, now in the Cartesian
-coordinates $x$ (the cart) and $x_p, y_p$ (the bob), with a Lagrange multiplier $\lambda$
-for the rod, $c = (x_p - x)^2 + y_p^2 - l^2 = 0$ and $\bar L = T - V + \lambda c$. Derive the
-three equations of motion (the constraint may be a fourth). The feedback names a state by the
-rod's angle $\varphi$ from the downward vertical.""",
+    statement=r"""The cart and pendulum of Approach 1's problem ("A pendulum on a cart"), now
+in the Cartesian coordinates $x$ (the cart) and $x_p, y_p$ (the bob), with a Lagrange
+multiplier $\lambda$ for the rod, $c = (x_p - x)^2 + y_p^2 - l^2 = 0$ and $\bar L = T - V +
+\lambda c$. Derive the three equations of motion (the constraint may be a fourth). The feedback
+names a state by the rod's angle $\varphi$ from the downward vertical.""",
     symbols=s, points=10, ranges={"g": (5, 15)},
     system=Lagrangian(T=T, V=V, loads=(Force(at=(x, 0), f=(F, 0)),), constraints=(c,),
                       multipliers=(lam,),

@@ -10,9 +10,9 @@ gravity, piston = m1 * g * a * sp.cos(theta) / 2, -P * a * sp.sin(theta)
 
 PROBLEM = Problem(
     key="scotch_yoke_torque", title="A Scotch yoke at constant speed: the torque",
-    statement=r"""The Scotch yoke of the previous problem (flywheel $J$, uniform crank $m_1$,
-yoke $m_3$ at $x = a\cos\theta$, gravity $g$, $P$ on the yoke along $-x$) is driven at the
-constant speed $\dot\theta = \omega$. From its equation of motion
+    statement=r"""The Scotch yoke of the forward-dynamics chapter's problem (flywheel $J$,
+uniform crank $m_1$, yoke $m_3$ at $x = a\cos\theta$, gravity $g$, $P$ on the yoke along $-x$)
+is driven at the constant speed $\dot\theta = \omega$. From its equation of motion
 $M(\theta)\ddot\theta + \tfrac12 M'(\theta)\dot\theta^2 + V'(\theta) = \tau + Q_P$, find the
 torque $\tau(\theta)$ that keeps the speed constant, in $\theta$, $\omega$ and the parameters:
 `{"tau": ...}` or an equation in $\tau$.""",
