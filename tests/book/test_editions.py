@@ -180,3 +180,22 @@ def test_a_site_without_both_editions_names_the_missing_one(tmp_path):
         editions.assemble_site(tmp_path / "_build", tmp_path / "site")
     assert str(error.value) == ("build the editions first: zh_CN "
                                 "(`python3 -m lib.tasks book --language zh_CN`)")
+
+
+def test_the_chinese_book_is_built_in_the_venv(monkeypatch):
+    """`python3 -m lib.tasks book --language zh_CN` runs under any python3, which may lack the
+    yaml the edition's config is written with: the build itself runs in .venv/."""
+    ran = []
+    monkeypatch.setattr(tasks, "setup", lambda: None)
+    monkeypatch.setattr(tasks, "vendor", lambda: None)
+    monkeypatch.setattr(tasks, "_run", lambda command, **options: ran.append(
+        (command, options["env"]["BOOK_LANGUAGE"])) or 0)
+    assert tasks.main(["book", "--language", "zh_CN"]) == 0
+    assert ran == [([tasks._bin("python"), "-m", "lib.book.editions", "build", "zh_CN"],
+                    "zh_CN")]
+
+
+@pytest.mark.parametrize("argv", [[], ["build"], ["build", "en"], ["build", "fr"], ["sites"]])
+def test_the_command_line_names_its_commands(argv, capsys):
+    assert editions.main(argv) == 2
+    assert "python -m lib.book.editions build zh_CN" in capsys.readouterr().err
