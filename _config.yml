@@ -62,6 +62,15 @@ repository:
   branch: main
   path_to_book: ""
 
+latex:
+  # `python3 -m lib.tasks pdf` (lib/book/pdf.py): the book as one PDF, _build/pdf/book.pdf.
+  # XeLaTeX reads the pages' Unicode (θ, –, the glossary's 中文) and uses system fonts
+  latex_engine: xelatex
+  # sphinx-jupyterbook-latex: the toc's captions become LaTeX parts, the root page the preface
+  use_jupyterbook_latex: true
+  latex_documents:
+    targetname: book.tex
+
 sphinx:
   # lib/book/sphinx_extension.py: fixes so that every page loads without a browser console error
   extra_extensions:
@@ -112,3 +121,23 @@ sphinx:
     gettext_uuid: false
     html_show_copyright: true
     suppress_warnings: []
+    # LaTeX only (the PDF, lib/book/pdf.py). xeCJK typesets the glossary's Chinese with the
+    # Noto CJK fonts (Debian's fonts-noto-cjk); without it XeLaTeX drops every CJK glyph
+    # ("Missing character"); dashes, quotes and … stay the text font's (xeCJK would take them for
+    # Chinese punctuation: wide, and eating the space after them)
+    latex_elements:
+      preamble: |
+        \usepackage{xeCJK}
+        \setCJKmainfont{Noto Serif CJK SC}[AutoFakeSlant]
+        \setCJKsansfont{Noto Sans CJK SC}[AutoFakeSlant]
+        \setCJKmonofont{Noto Sans Mono CJK SC}[AutoFakeSlant]
+        \xeCJKDeclareCharClass{Default}{"2013, "2014, "2018, "2019, "201C, "201D, "2026, "00B7}
+      # Sphinx's FreeSerif for the text; DejaVu (Debian's fonts-dejavu-core) for headings and
+      # code, which have ✗ ⇔ ⇒ ᵀ (FreeSans Bold and FreeMono lack them)
+      fontpkg: |
+        \setmainfont{FreeSerif}[Extension=.otf, UprightFont=*, ItalicFont=*Italic,
+          BoldFont=*Bold, BoldItalicFont=*BoldItalic]
+        \setsansfont{DejaVu Sans}
+        \setmonofont{DejaVu Sans Mono}[Scale=0.85]
+    # jupyterBook.cls loads bbm.sty, which only the 1.4 GB texlive-fonts-extra has: a stand-in
+    latex_additional_files: ["book/_latex/bbm.sty"]

@@ -6,6 +6,7 @@ its first job is to create the environment everything else runs in::
     python3 -m lib.tasks book     # set up .venv/ and build the book into _build/html/
     python3 -m lib.tasks book --language zh_CN   # the Chinese edition, _build/html-zh_CN/
     python3 -m lib.tasks translations  # update the Chinese edition's catalogs (book/locale/)
+    python3 -m lib.tasks pdf      # the book and the homework hand-out as PDFs, _build/pdf/
     python3 -m lib.tasks test     # set up .venv/, lint, run tests/ and every notebook
     python3 -m lib.tasks lab      # set up .venv/ and open the notebooks in JupyterLab
     python3 -m lib.tasks bench    # set up .venv/ and print the benchmark table (bench/)
@@ -267,6 +268,15 @@ def translations(_args) -> int:
     return status
 
 
+def pdf(args) -> int:
+    """Build the English book as one PDF and the homework hand-out, into _build/pdf/ (XeLaTeX
+    from Debian's TeX Live; lib.book.pdf says which packages where it is missing)."""
+    setup()
+    from lib.book import pdf as pdfs
+
+    return pdfs.main(args, python=_bin("python"))
+
+
 def test(args) -> int:
     """Lint, then run tests/ and every notebook under book/ (nbval), two workers."""
     setup()
@@ -318,6 +328,7 @@ COMMANDS = {
     "vendor": lambda _args: print(vendor()) or 0,
     "book": book,
     "translations": translations,
+    "pdf": pdf,
     "test": test,
     "lab": lab,
     "bench": bench,

@@ -22,4 +22,6 @@
   pages' buttons from the build's environment, and fetches _build/vendor/ when it is missing
 - :mod:`lib.book.downloads`         a downloaded notebook's set-up cell (it installs ``lib``
   at the book's commit where it is missing) and the extension that pins the served copies
+- :mod:`lib.book.pdf`               the book and the homework hand-out as PDFs (``python3 -m
+  lib.tasks pdf``: Jupyter Book's LaTeX builder, XeLaTeX)
 """
