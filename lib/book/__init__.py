@@ -26,4 +26,6 @@
   the extension that links every page to the same page of the other edition
 - :mod:`lib.book.translations`      the Chinese edition's gettext catalogs: kept in step with
   the pages, counted and checked
+- :mod:`lib.book.pdf`               the book and the homework hand-out as PDFs (``python3 -m
+  lib.tasks pdf``: Jupyter Book's LaTeX builder, XeLaTeX)
 """
