@@ -1,6 +1,6 @@
 """The practice problems: the cold build of every problem's fingerprints (target ≤ 60 s, the
 homework's part files included), and check() on an answer to each problem (target ≤ 0.5 s
-median).
+median), and the wrong answer's feedback in Chinese against English.
 
 Baselines, measured in the same run: for the build, a fresh Python that imports the builder
 (sympy and sympy.physics.mechanics; the problems are derived lazily, in build()); for the
@@ -70,4 +70,23 @@ def measure(repeat: int) -> list[Row]:
                            max(repeat, 5))
         rows.append(Row(f"check({key!r}) on a right answer", seconds, max(repeat, 5),
                         "grade 1a (homework)", base))
+    rows += _feedback_language(repeat)
     return rows
+
+
+def _feedback_language(repeat: int) -> list[Row]:
+    """The Chinese edition's feedback (lib.grading.language): a wrong answer, graded with its
+    feedback in Chinese, against the same in English."""
+    from lib.grading import language
+
+    wrong = [ex1.x1.diff(t, 2) - ex1.g, ex1.y1.diff(t, 2), ex1.theta.diff(t, 2)]
+    timings = {}
+    try:
+        for chosen in ("en", "zh_CN"):
+            language.set_language(chosen)
+            checks.grade("1a", wrong)  # the catalog is read once, on the first Chinese message
+            timings[chosen], _ = timed(lambda: checks.grade("1a", wrong), max(repeat, 5))
+    finally:
+        language.set_language(None)
+    return [Row("check('1a') on a wrong answer, feedback in Chinese", timings["zh_CN"],
+                max(repeat, 5), "the same in English", timings["en"])]

@@ -4,6 +4,7 @@ The build runs into a temporary folder with a cold execution cache, so every not
 executed; any notebook error or Sphinx warning fails it (-W -n --keep-going).
 """
 
+import contextlib
 import functools
 import http.server
 import os
@@ -55,12 +56,17 @@ def test_jupyter_book_is_version_1():
     assert jupyter_book.__version__.startswith("1."), jupyter_book.__version__
 
 
-def test_build_has_no_warnings(built):
-    _, log = built
+def assert_no_warnings(log: str) -> None:
+    """The build succeeded without a warning (the kernels' own "running over TCP" notice is
+    not one of the build's)."""
     warnings = [line for line in log.splitlines()
                 if "WARNING" in line and "IPKernelApp" not in line]
     assert not warnings, "\n".join(warnings)
     assert "build succeeded" in log
+
+
+def test_build_has_no_warnings(built):
+    assert_no_warnings(built[1])
 
 
 def test_every_toc_page_is_built(built):
@@ -249,10 +255,9 @@ def test_the_assignment_page_lists_the_answer_variables_and_runs_its_checks(buil
 # Headless Chromium (Debian's `chromium`; .ci/run installs it) driven by playwright, on the
 # built book served from 127.0.0.1 with every other request refused: what a reader sees offline.
 
-@pytest.fixture(scope="module")
-def served(built):
-    """The built book over http://127.0.0.1:<port>/."""
-    html, _ = built
+@contextlib.contextmanager
+def serve(html: Path):
+    """A built book over http://127.0.0.1:<port>/ (the URL), as long as the block runs."""
 
     class Quiet(http.server.SimpleHTTPRequestHandler):
         def log_message(self, *args):
@@ -262,8 +267,17 @@ def served(built):
         ("127.0.0.1", 0), functools.partial(Quiet, directory=str(html)))
     thread = threading.Thread(target=server.serve_forever, daemon=True)
     thread.start()
-    yield f"http://127.0.0.1:{server.server_port}/"
-    server.shutdown()
+    try:
+        yield f"http://127.0.0.1:{server.server_port}/"
+    finally:
+        server.shutdown()
+
+
+@pytest.fixture(scope="module")
+def served(built):
+    """The built book over http://127.0.0.1:<port>/."""
+    with serve(built[0]) as url:
+        yield url
 
 
 class Visit:

@@ -6,14 +6,11 @@ a CJK font (no tofu boxes).
 The build runs into a temporary folder with a cold execution cache (every notebook executed,
 with BOOK_LANGUAGE=zh_CN, as the command runs them)."""
 
-import functools
-import http.server
 import os
 import re
 import shutil
 import subprocess
 import sys
-import threading
 from pathlib import Path
 
 import pytest
@@ -21,7 +18,7 @@ import pytest
 from lib.book import editions
 from lib.tasks import vendor
 from tests.conftest import ROOT
-from tests.test_book import Visit, _pages
+from tests.test_book import Visit, _pages, assert_no_warnings, serve
 
 pytestmark = pytest.mark.book
 CJK = re.compile(r"[\u4e00-\u9fff]")
@@ -51,12 +48,7 @@ def text_of(html: str) -> str:
 
 
 def test_the_chinese_build_has_no_warnings(built):
-    _, log = built
-    # (the kernels' own "running over TCP" notice is not the build's)
-    warnings = [line for line in log.splitlines()
-                if "WARNING" in line and "IPKernelApp" not in line]
-    assert not warnings, "\n".join(warnings)
-    assert "build succeeded" in log
+    assert_no_warnings(built[1])
 
 
 def test_every_page_is_in_chinese_with_its_language_declared(built):
@@ -115,17 +107,8 @@ def test_the_homework_page_checks_its_answers_in_chinese(built):
 # --- in a real browser ----------------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def served(built):
-    html, _ = built
-
-    class Quiet(http.server.SimpleHTTPRequestHandler):
-        def log_message(self, *args):
-            pass
-
-    server = http.server.ThreadingHTTPServer(
-        ("127.0.0.1", 0), functools.partial(Quiet, directory=str(html)))
-    threading.Thread(target=server.serve_forever, daemon=True).start()
-    yield f"http://127.0.0.1:{server.server_port}/"
-    server.shutdown()
+    with serve(built[0]) as url:
+        yield url
 
 
 def cjk_font_families() -> set[str]:
