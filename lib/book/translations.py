@@ -238,7 +238,13 @@ def update() -> int:
     ``python3 -m lib.tasks translations`` runs); the exit status."""
     import os
 
+    from lib.tasks import forget_stale_outputs
+
     tools = Path(sys.executable).parent
+    # a cell's output is part of its page's messages, and it comes from lib/ too: the outputs
+    # cached before lib/ changed are dropped, as for the HTML book
+    if forget_stale_outputs(GETTEXT_OUTPUT / "_build"):
+        print("lib/ changed since the last extraction: every notebook runs again.", flush=True)
     # the messages are the English pages': their notebooks run in English
     status = extract(tools / "jupyter-book", environment={**os.environ, "BOOK_LANGUAGE": "en"})
     return status if status != 0 else merge(tools / "sphinx-intl")
