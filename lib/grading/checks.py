@@ -32,7 +32,6 @@ from __future__ import annotations
 import functools
 import json
 import os
-import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -41,7 +40,7 @@ import lib
 from lib import homework
 from lib.grading import practice, registry
 from lib.grading.equations import grade_2a, grade_motion
-from lib.grading.feedback import Result, Undecided, Wrong, text_of
+from lib.grading.feedback import Result, Undecided, Wrong, fill, text_of
 from lib.grading.forces import grade_2b
 from lib.grading.language import _
 from lib.grading.proofs import grade_1d, grade_1e
@@ -199,8 +198,7 @@ def check(part: str, answer) -> None:
                 "notebook").format(part=repr(part)))
         return
     try:
-        print(textwrap.fill(grade(part, answer).line(), width=WIDTH, subsequent_indent="  ",
-                            break_long_words=False, break_on_hyphens=False))
+        print(fill(grade(part, answer).line(), width=WIDTH))
     except BaseException as error:
         if isinstance(error, KeyboardInterrupt):
             raise

@@ -13,10 +13,16 @@ what the student wrote (:func:`describe`) and the state where an answer fails
 ('a list of 2', 'None')
 >>> state_text({"theta": [1.5707963267949]}, 0)
 ('θ = π/2', ' (multiplied by cos θ?)')
+>>> print(fill("✗ 1a — 0/10 分。答案 answer_1a 不含加速度。", width=24))
+✗ 1a — 0/10 分。答案
+  answer_1a 不含加速度。
 """
 
 from __future__ import annotations
 
+import re
+import textwrap
+import unicodedata
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -25,7 +31,7 @@ import sympy as sp
 
 from lib.grading.language import _
 
-__all__ = ["Result", "Undecided", "Wrong", "describe", "state_text", "text_of"]
+__all__ = ["Result", "Undecided", "Wrong", "describe", "fill", "state_text", "text_of"]
 
 
 @dataclass(frozen=True)
@@ -130,3 +136,43 @@ def state_text(points, p: int, how: str = "multiplied",
     factor = "cos" if abs(np.cos(theta)) < 1e-9 else "sin" if abs(np.sin(theta)) < 1e-9 else None
     guess = guesses[how, factor].format(angle=name) if factor else ""
     return f"{name} = {_angle_text(theta)}", guess
+
+
+# --- wrapping the printed line ------------------------------------------------------------
+# Chinese has no spaces to break at, and each of its characters takes two columns of a
+# monospaced cell: textwrap would leave a Chinese sentence as one line of any length. A line
+# of Chinese breaks between any two characters, except before closing punctuation (，。) or
+# after opening punctuation (（“), and never inside a Latin word (a name to type, a number).
+_CJK = re.compile(r"[\u2e80-\u9fff\u3000-\u303f\uff00-\uffef]")
+_TOKEN = re.compile(r"\s+|[\u2e80-\u9fff\u3000-\u303f\uff00-\uffef]|[^\s\u2e80-\u9fff"
+                    r"\u3000-\u303f\uff00-\uffef]+")
+_NO_LINE_START = set("，。、；：？！）》」』】”’")
+_NO_LINE_END = set("（《「『【“‘")
+
+
+def _columns(text: str) -> int:
+    return sum(2 if unicodedata.east_asian_width(c) in "WF" else 1 for c in text)
+
+
+def fill(text: str, width: int, indent: str = "  ") -> str:
+    """``text`` wrapped to ``width`` columns, continuation lines indented; English exactly as
+    :func:`textwrap.fill` wraps it (words whole, no hyphen breaks), Chinese between characters."""
+    if not _CJK.search(text):
+        return textwrap.fill(text, width=width, subsequent_indent=indent,
+                             break_long_words=False, break_on_hyphens=False)
+    lines, line = [], ""
+    for token in _TOKEN.findall(" ".join(text.split())):
+        limit = width - (len(indent) if lines else 0)
+        if token.isspace():
+            if line:
+                line += " "
+            continue
+        fits = _columns(line + token) <= limit
+        sticky = token in _NO_LINE_START or (line and line[-1] in _NO_LINE_END)
+        if fits or not line.strip() or sticky:
+            line += token
+        else:
+            lines.append(line.rstrip())
+            line = token
+    lines.append(line.rstrip())
+    return "\n".join(lines[:1] + [indent + rest for rest in lines[1:]])

@@ -17,4 +17,13 @@ MUTANTS = [
     ("a student's object whose str fails breaks the feedback",
      "    except Exception:  # any failure of a foreign __str__",
      "    except ArithmeticError:  # any failure of a foreign __str__"),
+    ("Chinese feedback wrapped as English (one unbroken line)",
+     "    if not _CJK.search(text):\n",
+     "    if True:\n"),
+    ("a Chinese line may start with a comma",
+     "        sticky = token in _NO_LINE_START or",
+     "        sticky = False or"),
+    ("a Chinese character counted one column wide",
+     '    return sum(2 if unicodedata.east_asian_width(c) in "WF" else 1 for c in text)',
+     "    return len(text)"),
 ]
