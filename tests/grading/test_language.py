@@ -290,3 +290,18 @@ def test_data_messages_are_the_mistakes_and_the_problems_sentences():
     assert "gravity missing" in data and "A pendulum on a cart: Cartesian coordinates" in data
     assert all(":" in where for where in data.values())
     assert not any(re.fullmatch(r"[\w.]+", text) for text in data)  # no ids, keys or names
+
+
+def test_the_verdict_and_points_do_not_depend_on_the_language():
+    """What the homework page says: the checks' language changes their words only. Every
+    answer of the corpus (right, wrong, malformed, each recognised mistake) is graded alike."""
+    for case in CORPUS:
+        answer = _answer(case)
+        set_language("en")
+        english = grade(case.part, answer)
+        set_language("zh_CN")
+        chinese = grade(case.part, answer)
+        assert (chinese.verdict, chinese.points, chinese.mistakes) == \
+            (english.verdict, english.points, english.mistakes), case.part
+        if english.feedback:
+            assert CJK.search(chinese.line()), (case.part, chinese.line())
