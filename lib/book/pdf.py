@@ -209,10 +209,16 @@ def main(argv=None, python=None) -> int:
 
     parser = argparse.ArgumentParser(prog="python3 -m lib.tasks pdf", description=(
         "The book (_build/pdf/book.pdf) and the homework hand-out (_build/pdf/homework.pdf)."))
-    parser.add_argument("names", nargs="*", choices=["book", "homework"], metavar="NAME",
+    # not choices= with nargs="*": argparse refuses the empty default against the choices
+    # (Python 3.11), so `pdf` alone would fail; the names are checked here instead
+    parser.add_argument("names", nargs="*", metavar="NAME",
                         help="book or homework (default: both)")
     argv = list(sys.argv[1:] if argv is None else argv)
     names = tuple(parser.parse_args(argv).names) or ("book", "homework")
+    unknown = [name for name in names if name not in ("book", "homework")]
+    if unknown:
+        parser.error(f"argument NAME: invalid choice: {unknown[0]!r} (choose from 'book', "
+                     "'homework')")
     missing = missing_tools()
     if missing:
         sys.exit(missing_tex_message(missing))

@@ -149,3 +149,22 @@ def test_the_pdf_command_is_listed():
 
     assert tasks.COMMANDS["pdf"] is tasks.pdf
     assert "python3 -m lib.tasks pdf" in tasks.__doc__
+
+
+def test_the_command_alone_builds_both_and_a_name_picks_one(monkeypatch):
+    """README's `python3 -m lib.tasks pdf` (no name) and `pdf book`; an unknown name is
+    refused naming the choices (argparse's choices= would refuse the empty default too)."""
+    built = []
+    monkeypatch.setattr(pdf, "missing_tools", lambda: [])
+    monkeypatch.setattr(pdf, "build_all", lambda jupyter_book, names: built.append(names))
+    assert pdf.main([]) == 0 and pdf.main(["book"]) == 0
+    assert built == [("book", "homework"), ("book",)]
+
+
+def test_an_unknown_pdf_is_refused_naming_the_choices(capsys):
+    import pytest
+
+    with pytest.raises(SystemExit) as stop:
+        pdf.main(["handout"])
+    assert stop.value.code == 2
+    assert "invalid choice: 'handout' (choose from 'book', 'homework')" in capsys.readouterr().err
