@@ -166,16 +166,25 @@ def graded(tmp_path_factory):
     (folder / "copycat.ipynb").symlink_to(folder / "killer_victim.ipynb")
     (folder / "LOUD.IPYNB").write_bytes((folder / "reader_victim.ipynb").read_bytes())
     start = time.monotonic()
-    run = subprocess.run(
-        [sys.executable, "-m", "lib.grade", str(folder), "--out", str(out), "--jobs", "2",
-         "--timeout", "40", "--cell-timeout", "15", "--memory", "1200"],
-        cwd=ROOT, capture_output=True, text=True, timeout=600)
+    command = [sys.executable, "-m", "lib.grade", str(folder), "--out", str(out), "--jobs", "2",
+               "--timeout", "40", "--cell-timeout", "15", "--memory", "1200"]
+    grader = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True)
+    try:
+        stdout, stderr = grader.communicate(timeout=600)
+    except subprocess.TimeoutExpired:
+        grader.kill()
+        raise
+    run = subprocess.CompletedProcess(command, grader.returncode, stdout, stderr)
     wall = time.monotonic() - start
     digest = _digest(out) if out.exists() else None
     time.sleep(16)  # past the lingerer's wake-up
     with open(out, newline="", encoding="utf-8") as table:
         rows = {row["student"]: row for row in csv.DictReader(table)}
     return {"run": run, "rows": rows, "out": out, "digest": digest, "wall": wall,
+            # this run's sandboxes are named lib-grade-<the grader's pid>x…-
+            # (lib.grade.grade_all): other graders of the suite may run at the same time
+            "cgroup_prefix": f"lib-grade-{grader.pid}x",
             "secret": secret, "mark": mark, "victims": victims,
             "json": json.loads(out.with_suffix(".json").read_text(encoding="utf-8"))}
 
@@ -209,9 +218,16 @@ def test_nothing_persists_and_the_sheet_is_unchanged(graded):
     assert not graded["mark"].exists()
     assert _digest(graded["out"]) == graded["digest"], "the grade sheet changed after the run"
     leftovers = [p.name for p in Path("/proc").iterdir() if p.name.isdigit()
-                 and "lib-grade-" in (p / "cgroup").read_text(errors="replace")] \
+                 and graded["cgroup_prefix"] in _cgroup_of(p)] \
         if Path("/proc/self/cgroup").exists() else []
     assert leftovers == []
+
+
+def _cgroup_of(process: Path) -> str:
+    try:
+        return (process / "cgroup").read_text(errors="replace")
+    except OSError:  # the process ended meanwhile
+        return ""
 
 
 def test_the_sheet_is_complete_and_safe(graded):
